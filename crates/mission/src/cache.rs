@@ -25,6 +25,9 @@ pub struct BuildCache {
         Mutex<HashMap<String, Arc<apogee_propulsion::hybrid::combustion_table::CombustionTable>>>,
 }
 
+/// Entries each map of the cache holds at most.
+pub const CACHE_ENTRIES: usize = 1024;
+
 /// The value under `key` in `map`, made by `make` on a miss; without a cache, always made.
 pub(crate) fn cached<T: Clone>(
     map: Option<&Mutex<HashMap<String, T>>>,
@@ -40,6 +43,12 @@ pub(crate) fn cached<T: Clone>(
     }
     let v = make()?;
     if let Ok(mut m) = map.lock() {
+        // Bounded: a Monte Carlo run with a dispersed engine makes a new motor per flight, which
+        // must not accumulate. Emptied when full; a launch sweep reuses far fewer entries than this
+        // (one engine per flight index, the same in every cell).
+        if m.len() >= CACHE_ENTRIES {
+            m.clear();
+        }
         m.insert(key, v.clone());
     }
     Ok(v)

@@ -126,8 +126,9 @@ impl MissionSpec {
             None => SimulationSpec::default(),
             Some(t) => parse_simulation(&t)?,
         };
-        // [[dispersion]] and [[noise]] belong to `apogee mc` (which checks them); the mission is the nominal flight.
-        let _ = (root.raw("dispersion"), root.raw("noise"));
+        // [[dispersion]] and [[noise]] belong to `apogee mc`, [sweep] to `apogee sweep` (which check them);
+        // the mission is the nominal flight.
+        let _ = (root.raw("dispersion"), root.raw("noise"), root.raw("sweep"));
         root.finish(&[
             "name",
             "site",
@@ -142,6 +143,8 @@ impl MissionSpec {
             // Read by `apogee mc`; the mission itself is the nominal flight without them.
             "dispersion",
             "noise",
+            // Read by `apogee sweep`.
+            "sweep",
         ])?;
         Ok(MissionSpec {
             name,
