@@ -299,8 +299,8 @@ fn locate(
         return Err(unknown("not a dotted path such as \"rocket.mass\", \"rocket.fins[0].span\" or \"parachutes.main.cd_s\"".into()));
     };
     if let Some(Step::Key(k)) = steps.first() {
-        if k == "dispersion" || k == "noise" {
-            return Err(unknown(format!("[[{k}]] entries cannot be dispersed")));
+        if k == "dispersion" || k == "noise" || k == "sweep" {
+            return Err(unknown(format!("the {k} entries cannot be dispersed")));
         }
     }
     let default_of = |names: &[&str]| defaults.iter().find(|d| names.contains(&d.0)).map(|d| d.1);

@@ -130,6 +130,13 @@ fn kind_of(text: &str) -> Option<ZoneKind> {
     }
 }
 
+/// A WGS84 latitude and longitude (degrees) at the pad's height, in pad east-north metres.
+pub fn local_of(earth: &Earth, latitude_deg: f64, longitude_deg: f64) -> [f64; 2] {
+    let g = Geodetic::from_degrees(latitude_deg, longitude_deg, earth.pad().height_m);
+    let enu = earth.enu_position(&earth.world_from_geodetic(&g));
+    [enu.x, enu.y]
+}
+
 /// A ring of (longitude, latitude) degrees in pad east-north metres (WGS84, through the mission's
 /// Earth model), closed or not; at least three distinct vertices.
 fn ring_to_local(

@@ -20,6 +20,8 @@ pub mod noise;
 pub mod runner;
 pub mod stats;
 pub mod sweep;
+pub mod sweep_plan;
+pub mod sweep_run;
 
 pub use dispersion::{DispersionError, DispersionSet};
 pub use landing::{analyse, Circle, Dispersion2d, Ellipse};

@@ -150,7 +150,24 @@ impl Study {
     /// a launch-sweep cell's `wind.speed`, `wind.from`, `rail.elevation` and `rail.azimuth`; the
     /// dispersions still apply on top. The derived study shares this one's build cache.
     pub fn with_settings(&self, settings: &[(&str, f64)]) -> Result<Self, McError> {
+        self.with_overrides(&[], settings)
+    }
+
+    /// The same study with whole tables of the mission replaced (a forecast case's `wind`,
+    /// `atmosphere`), then fields set as [`Study::with_settings`] does.
+    pub fn with_overrides(
+        &self,
+        tables: &[(String, toml::Value)],
+        settings: &[(&str, f64)],
+    ) -> Result<Self, McError> {
         let mut doc = self.doc.clone();
+        if let Some(t) = doc.as_table_mut() {
+            // The sweep declaration is not part of a cell's mission.
+            t.remove("sweep");
+            for (key, v) in tables {
+                t.insert(key.clone(), v.clone());
+            }
+        }
         for (path, v) in settings {
             if !crate::docpath::write(&mut doc, path, *v) {
                 return Err(McError::Options(format!(
@@ -167,12 +184,33 @@ impl Study {
         )
     }
 
+    /// The mission document (with its dispersions).
+    pub fn document(&self) -> &toml::Value {
+        &self.doc
+    }
+
     /// Landing points (east, north) of flights `0..n` of a run seeded with `seed`, in index order,
     /// flown in parallel; failed flights are left out and counted.
     pub fn landing_points(&self, seed: u64, n: u64) -> (Vec<[f64; 2]>, Vec<FlightRecord>) {
+        self.landing_points_with(seed, n, &|| {})
+    }
+
+    /// As [`Study::landing_points`], calling `on_flight` as each flight ends (for a progress bar).
+    pub fn landing_points_with(
+        &self,
+        seed: u64,
+        n: u64,
+        on_flight: &(dyn Fn() + Sync),
+    ) -> (Vec<[f64; 2]>, Vec<FlightRecord>) {
         use rayon::prelude::*;
-        let records: Vec<FlightRecord> =
-            (0..n).into_par_iter().map(|i| self.fly(seed, i)).collect();
+        let records: Vec<FlightRecord> = (0..n)
+            .into_par_iter()
+            .map(|i| {
+                let r = self.fly_summary(seed, i);
+                on_flight();
+                r
+            })
+            .collect();
         let (e, nn) = (
             SUMMARY_COLUMNS
                 .iter()
@@ -236,6 +274,15 @@ impl Study {
 
     /// Fly flight `index` of a run seeded with `seed`. A failure is recorded, not returned.
     pub fn fly(&self, seed: u64, index: u64) -> FlightRecord {
+        self.fly_with(seed, index, true)
+    }
+
+    /// As [`Study::fly`] without the grid values (the summary only, as a sweep needs).
+    pub fn fly_summary(&self, seed: u64, index: u64) -> FlightRecord {
+        self.fly_with(seed, index, false)
+    }
+
+    fn fly_with(&self, seed: u64, index: u64, with_grid: bool) -> FlightRecord {
         let mut rng = flight_rng(seed, index);
         let (doc, drawn) = dispersion::draw(&self.doc, &self.set, &mut rng);
         let drawn: Vec<f64> = drawn.into_iter().map(|(_, v)| v).collect();
@@ -274,7 +321,11 @@ impl Study {
                 status: "ok".into(),
                 drawn,
                 summary: summary_row(&f),
-                grid: grid_values(&f, &self.grid),
+                grid: if with_grid {
+                    grid_values(&f, &self.grid)
+                } else {
+                    Vec::new()
+                },
             },
             Err(e) => failed(e.to_string(), drawn),
         }

@@ -46,7 +46,14 @@ fn keep_out_zone_downwind_is_hit_and_upwind_is_not() {
     assert!(west.risk.low > east.risk.high);
     assert_eq!(west.zones[0].inside, west.risk.inside);
     assert!(west.cep[0] > 0.0 && west.cep[0] < west.cep[1] && west.cep[1] <= west.cep[2]);
-    assert!(west.target_distance_m.unwrap() > 300.0);
+    assert!(west.target_distance_m > 300.0);
+    // The smoothed risk follows the count.
+    assert!(
+        west.risk_smooth > 0.8 && east.risk_smooth < 0.2,
+        "{} {}",
+        west.risk_smooth,
+        east.risk_smooth
+    );
     // The same cell again: the same numbers.
     assert_eq!(cell(270.0), west);
     // A path that does not fit the mission is an error naming it.
@@ -106,8 +113,12 @@ fn optimiser_leans_the_rail_into_the_wind() {
         &zones,
         Some([0.0, 0.0]),
         40,
+        &|| {},
     )
     .unwrap();
+    // The budget is checked before each simplex step, which may use up to three more evaluations.
+    assert!(best.evaluations <= 43 && best.evaluations >= 3, "{}", best.evaluations);
+    let best = best.best;
     let az = best
         .settings
         .iter()
@@ -120,6 +131,7 @@ fn optimiser_leans_the_rail_into_the_wind() {
         best.risk,
         nominal.risk
     );
+    assert!(best.risk.probability <= nominal.risk.probability);
     assert!(
         az.to_radians().sin() < 0.0,
         "azimuth {az} should point west"
