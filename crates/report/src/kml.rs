@@ -46,16 +46,16 @@ pub fn escape_xml(text: &str) -> String {
     out
 }
 
-fn finite2(lat: f64, lon: f64) -> bool {
+pub(crate) fn finite2(lat: f64, lon: f64) -> bool {
     lat.is_finite() && lon.is_finite()
 }
 
 /// One `lon,lat,alt` tuple: 8 decimals of a degree are about 1 mm, altitude to the centimetre.
-fn tuple(out: &mut String, lat: f64, lon: f64, alt: f64) {
+pub(crate) fn tuple(out: &mut String, lat: f64, lon: f64, alt: f64) {
     let _ = write!(out, "{lon:.8},{lat:.8},{alt:.2}");
 }
 
-fn styles(out: &mut String, n_regions: usize) {
+pub(crate) fn styles(out: &mut String, n_regions: usize) {
     out.push_str(concat!(
         "<Style id=\"pad\"><IconStyle><color>ff0000ff</color><scale>1.2</scale><Icon>",
         "<href>http://maps.google.com/mapfiles/kml/shapes/triangle.png</href></Icon></IconStyle></Style>\n",
@@ -74,7 +74,12 @@ fn styles(out: &mut String, n_regions: usize) {
     }
 }
 
-fn region_placemark(out: &mut String, index: usize, label: &str, ring: &[(f64, f64)]) -> bool {
+pub(crate) fn region_placemark(
+    out: &mut String,
+    index: usize,
+    label: &str,
+    ring: &[(f64, f64)],
+) -> bool {
     let pts: Vec<(f64, f64)> = ring.iter().copied().filter(|p| finite2(p.0, p.1)).collect();
     let mut distinct = pts.clone();
     if distinct.len() > 1 && distinct.first() == distinct.last() {

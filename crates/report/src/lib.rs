@@ -2,10 +2,12 @@
 
 pub mod engine;
 pub mod flightlog;
+pub mod html;
 pub mod kml;
 pub mod mc_plots;
 pub mod plot;
 pub mod png;
+pub mod sweep_plots;
 
 use apogee_flight::Flight;
 use std::path::{Path, PathBuf};

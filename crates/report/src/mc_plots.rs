@@ -9,7 +9,7 @@ use plotters::prelude::*;
 use std::path::Path;
 
 /// Colours of the labelled curves, cycled.
-const CURVE_COLOURS: [RGBColor; 10] = [
+pub(crate) const CURVE_COLOURS: [RGBColor; 10] = [
     RGBColor(214, 39, 40),
     RGBColor(44, 160, 44),
     RGBColor(148, 103, 189),
@@ -23,7 +23,7 @@ const CURVE_COLOURS: [RGBColor; 10] = [
 ];
 const POINT_COLOUR: RGBColor = RGBColor(31, 119, 180);
 
-fn err_for(path: &Path) -> impl Fn(&dyn std::fmt::Display) -> ReportError + '_ {
+pub(crate) fn err_for(path: &Path) -> impl Fn(&dyn std::fmt::Display) -> ReportError + '_ {
     move |e| ReportError::Io {
         path: path.display().to_string(),
         message: e.to_string(),
@@ -31,7 +31,7 @@ fn err_for(path: &Path) -> impl Fn(&dyn std::fmt::Display) -> ReportError + '_ {
 }
 
 /// Smallest and largest finite value, or None.
-fn finite_range(values: impl Iterator<Item = f64>) -> Option<(f64, f64)> {
+pub(crate) fn finite_range(values: impl Iterator<Item = f64>) -> Option<(f64, f64)> {
     values
         .filter(|v| v.is_finite())
         .fold(None, |acc, v| match acc {
@@ -41,7 +41,7 @@ fn finite_range(values: impl Iterator<Item = f64>) -> Option<(f64, f64)> {
 }
 
 /// Widen an empty or degenerate interval to a drawable one.
-fn drawable(range: Option<(f64, f64)>) -> (f64, f64) {
+pub(crate) fn drawable(range: Option<(f64, f64)>) -> (f64, f64) {
     match range {
         Some((a, b)) if b > a => (a, b),
         Some((a, _)) => (a - 0.5 * a.abs().max(1.0), a + 0.5 * a.abs().max(1.0)),
@@ -50,7 +50,11 @@ fn drawable(range: Option<(f64, f64)>) -> (f64, f64) {
 }
 
 /// Ranges centred on the data with one metre per pixel in both directions, so circles stay round.
-fn equal_scale(x: (f64, f64), y: (f64, f64), px: (u32, u32)) -> ((f64, f64), (f64, f64)) {
+pub(crate) fn equal_scale(
+    x: (f64, f64),
+    y: (f64, f64),
+    px: (u32, u32),
+) -> ((f64, f64), (f64, f64)) {
     let (w, h) = (f64::from(px.0.max(1)), f64::from(px.1.max(1)));
     let per_px = ((x.1 - x.0) / w).max((y.1 - y.0) / h);
     let (cx, cy) = (0.5 * (x.0 + x.1), 0.5 * (y.0 + y.1));
