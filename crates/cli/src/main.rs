@@ -7,6 +7,8 @@ use std::path::PathBuf;
 mod combustion;
 mod engine;
 mod mc;
+mod report;
+mod sweep;
 
 #[derive(Parser)]
 #[command(
@@ -136,6 +138,21 @@ enum Command {
         #[arg(long, short)]
         quiet: bool,
     },
+    /// Choose the safest launch: a Monte Carlo cell for every wind case and rail setting of the mission's
+    /// [sweep] (or the options), the probability of landing outside the keep-in area or in a keep-out zone,
+    /// and per wind the rail elevation and azimuth that minimise it, found by an optimiser; writes
+    /// cells.csv, recommendations.csv, heat maps, a landing map, sweep.kml and sweep.json.
+    Sweep(Box<sweep::SweepArgs>),
+    /// Write one self-contained HTML report (report.html, viewable without network access) of an output
+    /// folder of `fly`, `mc`, `engine` or `sweep`: the summary, plots, landing maps, tables and the inputs
+    /// that produced them.
+    Report {
+        /// The output folder of `apogee fly`, `mc`, `engine` or `sweep`.
+        dir: PathBuf,
+        /// The HTML file to write (default: DIR/report.html).
+        #[arg(long, short)]
+        out: Option<PathBuf>,
+    },
     /// Chemical equilibrium of a propellant pair (NASA RP-1311's method): chamber temperature, molar mass,
     /// gamma, c*, thrust coefficient and specific impulse, for one point or a CSV grid over O/F and pressure.
     Combustion(Box<combustion::CombustionArgs>),
@@ -198,6 +215,8 @@ fn run() -> Result<()> {
             mission, flights, seed, out, resume, shard, threads, block, quiet,
         ),
         Command::Merge { out, dirs, quiet } => mc::merge(dirs, out, quiet),
+        Command::Report { dir, out } => report::run(dir, out),
+        Command::Sweep(args) => sweep::run(*args),
         Command::Combustion(args) => combustion::run(*args),
         Command::Engine {
             engine,

@@ -1,0 +1,452 @@
+//! `apogee report` end to end: real `fly`, `mc`, `engine` and `sweep` outputs are turned into
+//! report.html, which is then loaded in headless Chromium with a probe script (added to a copy, never to
+//! the shipped report) that records script errors and checks that every image rendered. The report must
+//! reference nothing outside itself.
+
+mod common;
+
+use std::path::{Path, PathBuf};
+use std::process::{Command, Stdio};
+use std::time::{Duration, Instant};
+
+fn apogee() -> Command {
+    Command::new(env!("CARGO_BIN_EXE_apogee"))
+}
+
+fn temp(tag: &str) -> PathBuf {
+    let d = std::env::temp_dir().join(format!("apogee-report-html-{}-{tag}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&d);
+    std::fs::create_dir_all(&d).unwrap();
+    d
+}
+
+/// Run apogee from the repository root; returns stdout.
+fn run(args: &[&str]) -> String {
+    let o = apogee()
+        .args(args)
+        .current_dir(common::repo_root())
+        .output()
+        .unwrap();
+    assert!(
+        o.status.success(),
+        "apogee {args:?} failed: {}",
+        String::from_utf8_lossy(&o.stderr)
+    );
+    String::from_utf8_lossy(&o.stdout).to_string()
+}
+
+/// `apogee report DIR`; returns the report's text after checking what every report must satisfy.
+fn report(dir: &Path) -> String {
+    let stdout = run(&["report", dir.to_str().unwrap()]);
+    let path = dir.join("report.html");
+    assert!(
+        stdout.contains("wrote") && stdout.contains("report.html"),
+        "{stdout}"
+    );
+    let html = std::fs::read_to_string(&path).unwrap();
+    assert!(html.starts_with("<!DOCTYPE html>"));
+    // Self-contained: no address of anything outside the file (embedded files are base64 data: URLs).
+    for bad in ["http://", "https://", "//cdn", "<link", "@import", "url("] {
+        assert!(!html.contains(bad), "{} contains {bad:?}", path.display());
+    }
+    assert!(
+        !html.contains("<script"),
+        "the shipped report needs no script"
+    );
+    for section in ["1. Inputs", "2. Summary", "3. Plots", "4. Tables"] {
+        assert!(html.contains(section), "section {section} missing");
+    }
+    html
+}
+
+/// The probe put at the very top of <head> of a copy of the report: it records errors (script errors,
+/// failed resources, rejected promises, console.error) and, on load, writes what it found into
+/// <pre id="check"> as JSON.
+const PROBE: &str = r##"<script>
+(function () {
+  var errors = [];
+  window.onerror = function (msg, src, line) { errors.push("error: " + msg + " at " + src + ":" + line); };
+  window.addEventListener("error", function (ev) {
+    var t = ev.target;
+    if (t && t !== window) { errors.push("failed to load: " + (t.currentSrc || t.src || t.href || t.tagName)); }
+  }, true);
+  window.addEventListener("unhandledrejection", function (ev) { errors.push("unhandled rejection: " + ev.reason); });
+  var consoleError = console.error;
+  console.error = function () {
+    errors.push("console.error: " + Array.prototype.join.call(arguments, " "));
+    return consoleError.apply(console, arguments);
+  };
+  window.addEventListener("load", function () {
+    var imgs = Array.prototype.slice.call(document.images);
+    var rendered = imgs.filter(function (i) { return i.complete && i.naturalWidth > 0; });
+    var broken = imgs.filter(function (i) { return !(i.complete && i.naturalWidth > 0); })
+                     .map(function (i) { return i.alt; });
+    var svgs = Array.prototype.slice.call(document.querySelectorAll("svg"));
+    var svgRendered = svgs.filter(function (s) { var r = s.getBoundingClientRect(); return r.width > 0 && r.height > 0; });
+    var external = Array.prototype.slice.call(document.querySelectorAll("[src],[href]"))
+      .map(function (e) { return e.getAttribute("src") || e.getAttribute("href"); })
+      .filter(function (u) { return u.indexOf("data:") !== 0 && u.charAt(0) !== "#"; });
+    var pre = document.createElement("pre");
+    pre.id = "check";
+    pre.textContent = JSON.stringify({
+      errors: errors, images: imgs.length, images_rendered: rendered.length, broken: broken,
+      svgs: svgs.length, svgs_rendered: svgRendered.length, external: external,
+      tables: document.querySelectorAll("table").length,
+      title: (document.querySelector("h1") || {}).textContent || ""
+    });
+    document.body.appendChild(pre);
+  });
+})();
+</script>"##;
+
+fn chromium() -> Option<PathBuf> {
+    let p = PathBuf::from("/usr/bin/chromium");
+    if p.is_file() {
+        return Some(p);
+    }
+    if std::env::var_os("CI").is_some() {
+        panic!("/usr/bin/chromium not found: CI must install the chromium package for this test");
+    }
+    println!("skipped: no chromium");
+    None
+}
+
+fn unescape(s: &str) -> String {
+    s.replace("&lt;", "<")
+        .replace("&gt;", ">")
+        .replace("&quot;", "\"")
+        .replace("&#39;", "'")
+        .replace("&amp;", "&")
+}
+
+/// Load an instrumented copy of the report in headless Chromium and return the probe's findings.
+fn check_in_chromium(chromium: &Path, report: &Path, tag: &str) -> serde_json::Value {
+    let html = std::fs::read_to_string(report).unwrap();
+    let at = html.find("<head>").expect("the report has a <head>") + "<head>".len();
+    let probed = format!("{}\n{PROBE}\n{}", &html[..at], &html[at..]);
+    let work = temp(&format!("chromium-{tag}"));
+    let copy = work.join("probed.html");
+    std::fs::write(&copy, probed).unwrap();
+    let profile = work.join("profile");
+    let mut child = Command::new(chromium)
+        .args([
+            "--headless",
+            "--no-sandbox",
+            "--disable-gpu",
+            "--disable-quic",
+            "--no-first-run",
+            "--disable-background-networking",
+            "--disable-component-update",
+            "--disable-sync",
+        ])
+        .arg(format!("--user-data-dir={}", profile.display()))
+        .args(["--virtual-time-budget=5000", "--dump-dom"])
+        .arg(format!("file://{}", copy.display()))
+        .stdout(Stdio::piped())
+        .stderr(Stdio::piped())
+        .spawn()
+        .expect("starting chromium");
+    // Read stdout on a thread so that a large DOM cannot block the browser; give up after 60 s.
+    let mut out = child.stdout.take().unwrap();
+    let reader = std::thread::spawn(move || {
+        let mut s = String::new();
+        std::io::Read::read_to_string(&mut out, &mut s).map(|_| s)
+    });
+    let mut err = child.stderr.take().unwrap();
+    let err_reader = std::thread::spawn(move || {
+        let mut s = String::new();
+        let _ = std::io::Read::read_to_string(&mut err, &mut s);
+        s
+    });
+    let start = Instant::now();
+    loop {
+        if child.try_wait().unwrap().is_some() {
+            break;
+        }
+        if start.elapsed() > Duration::from_secs(60) {
+            let _ = child.kill();
+            let _ = child.wait();
+            panic!("chromium did not finish within 60 s on {}", copy.display());
+        }
+        std::thread::sleep(Duration::from_millis(50));
+    }
+    let dom = reader.join().unwrap().expect("chromium's output");
+    let stderr = err_reader.join().unwrap();
+    let start = dom.find("<pre id=\"check\">").unwrap_or_else(|| {
+        panic!(
+            "no probe result in chromium's DOM for {} (did the load event fire?)\nstderr: {stderr}",
+            copy.display()
+        )
+    }) + "<pre id=\"check\">".len();
+    let end = start
+        + dom[start..]
+            .find("</pre>")
+            .expect("end of the probe result");
+    let v: serde_json::Value = serde_json::from_str(&unescape(&dom[start..end]))
+        .unwrap_or_else(|e| panic!("probe result is not JSON ({e}): {}", &dom[start..end]));
+    let _ = std::fs::remove_dir_all(&work);
+    v
+}
+
+/// Load the report in Chromium (when present) and assert it renders cleanly: no errors, no external
+/// reference, at least `min_plots` images, every one rendered. Returns the number of images.
+fn renders_cleanly(report: &Path, tag: &str, min_plots: usize) -> Option<u64> {
+    let chromium = chromium()?;
+    let v = check_in_chromium(&chromium, report, tag);
+    let errors = v["errors"].as_array().expect("errors list");
+    assert!(errors.is_empty(), "{tag}: errors in chromium: {errors:?}");
+    assert!(
+        v["external"].as_array().is_some_and(|a| a.is_empty()),
+        "{tag}: external references: {}",
+        v["external"]
+    );
+    let images = v["images"].as_u64().unwrap();
+    assert!(
+        images >= min_plots as u64,
+        "{tag}: {images} images, expected at least {min_plots}"
+    );
+    assert_eq!(
+        v["images_rendered"].as_u64().unwrap(),
+        images,
+        "{tag}: images not rendered: {}",
+        v["broken"]
+    );
+    assert_eq!(
+        v["svgs_rendered"], v["svgs"],
+        "{tag}: inline SVG not rendered"
+    );
+    assert!(v["tables"].as_u64().unwrap() >= 2, "{tag}: tables missing");
+    assert!(
+        !v["title"].as_str().unwrap().trim().is_empty(),
+        "{tag}: no title"
+    );
+    Some(images)
+}
+
+fn svg_count(dir: &Path) -> usize {
+    std::fs::read_dir(dir)
+        .unwrap()
+        .filter_map(Result::ok)
+        .filter(|e| e.file_name().to_string_lossy().ends_with(".svg"))
+        .count()
+}
+
+#[test]
+fn report_of_a_flight() {
+    let dir = temp("fly");
+    run(&[
+        "fly",
+        "examples/first-flight/mission.toml",
+        "-q",
+        "--out",
+        dir.to_str().unwrap(),
+    ]);
+    let html = report(&dir);
+    assert!(html.contains("<h1>First flight (example)</h1>"));
+    assert!(html.contains("Single flight (apogee fly)"));
+    let summary: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(dir.join("summary.json")).unwrap()).unwrap();
+    assert!(
+        html.contains(summary["mission_sha256"].as_str().unwrap()),
+        "mission hash"
+    );
+    let apogee = summary["apogee"]["altitude_agl_m"].as_f64().unwrap();
+    assert!(
+        html.contains(&format!("{apogee:.1}")),
+        "apogee {apogee:.1} missing"
+    );
+    assert!(html.contains("<td>rail_exit</td>"), "events table");
+    // Five plots made from trajectory.csv: altitude, speed, Mach, angle of attack, ground track.
+    assert_eq!(html.matches("<img ").count(), 5);
+    if let Some(images) = renders_cleanly(&dir.join("report.html"), "fly", 5) {
+        assert_eq!(images, 5);
+    }
+}
+
+#[test]
+fn report_of_a_monte_carlo_run() {
+    let dir = temp("mc");
+    run(&[
+        "mc",
+        "examples/monte-carlo/mission.toml",
+        "-n",
+        "40",
+        "-q",
+        "--out",
+        dir.to_str().unwrap(),
+    ]);
+    let html = report(&dir);
+    assert!(html.contains("Monte Carlo dispersion analysis (apogee mc)"));
+    assert!(
+        html.contains("<h1>First flight, dispersed (example)</h1>"),
+        "name read from the mission file"
+    );
+    assert!(
+        html.contains("its SHA-256 matches"),
+        "mission file checked against the run's hash"
+    );
+    assert!(html.contains("Landing CEP50 radius"));
+    assert!(html.contains("Dispersion ellipses of the landing points"));
+    assert!(html.contains("The first 20 of the 40 flights"));
+    assert!(html.contains("download=\"landing.kml\""));
+    // Every SVG embedded; the PNG copies of the SVGs are not.
+    let svgs = svg_count(&dir);
+    assert!(svgs >= 3, "the mc folder has {svgs} SVG plots");
+    assert_eq!(html.matches("<img ").count(), svgs);
+    assert!(!html.contains("image/png"));
+    renders_cleanly(&dir.join("report.html"), "mc", svgs);
+}
+
+#[test]
+fn report_of_an_engine_firing() {
+    let dir = temp("engine");
+    run(&[
+        "engine",
+        "examples/hybrid/engine.toml",
+        "-q",
+        "--out",
+        dir.to_str().unwrap(),
+    ]);
+    let html = report(&dir);
+    let summary: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(dir.join("summary.json")).unwrap()).unwrap();
+    assert!(html.contains("Hybrid engine firing (apogee engine)"));
+    assert!(html.contains(summary["designation"].as_str().unwrap()));
+    assert!(html.contains("Total impulse (N s)"));
+    let svgs = svg_count(&dir);
+    assert_eq!(html.matches("<img ").count(), svgs);
+    renders_cleanly(&dir.join("report.html"), "engine", svgs.max(1));
+}
+
+/// A real `apogee sweep` of the Monte Carlo example: two wind speeds, two rail elevations, ten flights
+/// a cell, a keep-out zone east of the pad, a short optimisation.
+fn sweep_run(dir: &Path) {
+    let (lat0, lon0) = (32.9903, -106.9750);
+    let ll = |e: f64, n: f64| format!("[{:.7}, {:.7}]", lon0 + e / 93_400.0, lat0 + n / 110_900.0);
+    let ring = [
+        ll(300.0, -4000.0),
+        ll(6000.0, -4000.0),
+        ll(6000.0, 4000.0),
+        ll(300.0, 4000.0),
+        ll(300.0, -4000.0),
+    ]
+    .join(", ");
+    let zones = dir.with_extension("geojson");
+    std::fs::write(
+        &zones,
+        format!(
+            r#"{{"type": "FeatureCollection", "features": [{{"type": "Feature", "properties": {{"name": "highway", "kind": "keep_out"}}, "geometry": {{"type": "Polygon", "coordinates": [[{ring}]]}}}}]}}"#
+        ),
+    )
+    .unwrap();
+    let mission = common::repo_root().join("examples/monte-carlo/mission.toml");
+    run(&[
+        "sweep",
+        mission.to_str().unwrap(),
+        "--out",
+        dir.to_str().unwrap(),
+        "--wind-speed",
+        "4,8",
+        "--wind-from",
+        "270",
+        "--elevation",
+        "84,88",
+        "-n",
+        "10",
+        "--max-evaluations",
+        "4",
+        "--zones",
+        zones.to_str().unwrap(),
+        "-q",
+    ]);
+}
+
+#[test]
+fn report_of_a_sweep() {
+    let dir = temp("sweep");
+    sweep_run(&dir);
+    let html = report(&dir);
+    assert!(html.contains("<h1>First flight, dispersed (example)</h1>"));
+    assert!(html.contains("Launch-setting sweep (apogee sweep)"));
+    assert!(html.contains("Recommended rail settings"));
+    assert!(html.contains("<td>8 m/s from 270 deg</td>"));
+    assert!(html.contains("highway (keep_out)"));
+    assert!(
+        html.contains("<th>p[keep_out:highway]</th>"),
+        "cells.csv read with all its columns"
+    );
+    assert!(
+        html.contains("Wind case 4 m/s from 270 deg"),
+        "heat map captioned with its wind case"
+    );
+    assert!(html.contains("its SHA-256 matches"));
+    assert!(html.contains("download=\"sweep.kml\""));
+    // Two heat maps and the map of the recommended landings.
+    assert_eq!(html.matches("<img ").count(), 3);
+    renders_cleanly(&dir.join("report.html"), "sweep", 3);
+}
+
+#[test]
+fn report_refuses_what_is_not_an_output_folder() {
+    let dir = temp("not-output");
+    std::fs::write(dir.join("notes.txt"), "not an output").unwrap();
+    let o = apogee().args(["report"]).arg(&dir).output().unwrap();
+    assert!(!o.status.success());
+    let err = String::from_utf8_lossy(&o.stderr);
+    assert!(
+        err.contains("not an output folder") && err.contains("notes.txt"),
+        "{err}"
+    );
+    assert!(!err.contains("panicked"), "{err}");
+
+    // A corrupt summary.json beside a flight's other files.
+    std::fs::write(dir.join("summary.json"), "{\"apogee\": {").unwrap();
+    std::fs::write(dir.join("trajectory.csv"), "time_s\n0\n").unwrap();
+    std::fs::write(dir.join("events.csv"), "event,time_s\n").unwrap();
+    let o = apogee().args(["report"]).arg(&dir).output().unwrap();
+    assert!(!o.status.success());
+    let err = String::from_utf8_lossy(&o.stderr);
+    assert!(
+        err.contains("summary.json") && err.contains("not valid JSON"),
+        "{err}"
+    );
+    assert!(!dir.join("report.html").exists());
+}
+
+/// The probe itself: a page with a broken image, a script error and an external reference is caught, so
+/// that the checks above can fail.
+#[test]
+fn the_probe_catches_broken_pages() {
+    let Some(chromium) = chromium() else { return };
+    let dir = temp("probe");
+    let page = dir.join("broken.html");
+    std::fs::write(
+        &page,
+        "<!DOCTYPE html><html><head><title>x</title></head><body><h1>x</h1>\
+         <img src=\"data:image/png;base64,AAAA\" alt=\"broken\"><img src=\"missing.svg\" alt=\"gone\">\
+         <script>console.error('bad'); not_a_function();</script></body></html>",
+    )
+    .unwrap();
+    let v = check_in_chromium(&chromium, &page, "probe");
+    let errors: Vec<String> = v["errors"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|e| e.as_str().unwrap_or_default().to_string())
+        .collect();
+    assert!(
+        errors.iter().any(|e| e.contains("not_a_function")),
+        "{errors:?}"
+    );
+    assert!(
+        errors.iter().any(|e| e.contains("console.error: bad")),
+        "{errors:?}"
+    );
+    assert!(
+        errors.iter().any(|e| e.contains("missing.svg")),
+        "{errors:?}"
+    );
+    assert_eq!(v["images"], 2);
+    assert_eq!(v["images_rendered"], 0);
+    assert_eq!(v["external"], serde_json::json!(["missing.svg"]));
+}
