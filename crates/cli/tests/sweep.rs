@@ -247,6 +247,81 @@ fn same_results_whatever_the_threads_and_after_a_resume() {
     assert!(e.contains("differs"), "{e}");
 }
 
+/// Named forecast cases replace the mission's wind table; a keep-in area gives its own column.
+#[test]
+fn forecast_cases_and_a_keep_in_area() {
+    let m = mission(
+        "forecast",
+        r#"
+[sweep]
+flights = 8
+optimise = false
+rail_elevation = ["86 deg"]
+zones = ["area.geojson"]
+
+[[sweep.forecast]]
+name = "morning"
+wind = { model = "constant", speed = "2 m/s", from = "90 deg" }
+
+[[sweep.forecast]]
+name = "afternoon"
+wind = { model = "power_law", speed = "7 m/s", reference_height = "10 m", exponent = 0.14, from = "270 deg" }
+"#,
+    );
+    std::fs::write(
+        m.parent().unwrap().join("area.geojson"),
+        geojson(
+            "recovery area",
+            "keep_in",
+            &[
+                [-600.0, -600.0],
+                [600.0, -600.0],
+                [600.0, 600.0],
+                [-600.0, 600.0],
+            ],
+        ),
+    )
+    .unwrap();
+    let out = out_dir("forecast");
+    run(&[
+        "sweep",
+        m.to_str().unwrap(),
+        "--out",
+        out.to_str().unwrap(),
+        "-q",
+    ]);
+    let cells = rows(&out.join("cells.csv"));
+    assert_eq!(cells.len(), 2);
+    assert_eq!(
+        (cells[0]["case"].as_str(), cells[1]["case"].as_str()),
+        ("morning", "afternoon")
+    );
+    assert_eq!(num(&cells[1], "wind_from_deg"), 270.0);
+    assert_eq!(num(&cells[0], "wind_speed_mps"), 2.0);
+    // The light easterly lands near the pad, inside the area; the strong westerly drifts out of it.
+    assert!(
+        num(&cells[0], "mean_landing_east_m").abs() < 300.0,
+        "{:?}",
+        cells[0]
+    );
+    assert!(
+        num(&cells[1], "mean_landing_east_m") > 600.0,
+        "{:?}",
+        cells[1]
+    );
+    assert!(num(&cells[1], "p_outside_keep_in") > num(&cells[0], "p_outside_keep_in"));
+    // Outside the keep-in area is the whole risk when there is no keep-out zone.
+    for c in &cells {
+        assert_eq!(c["p_outside_keep_in"], c["risk"]);
+        assert_eq!(
+            num(c, "p[keep_in:recovery area]") + num(c, "p_outside_keep_in"),
+            1.0
+        );
+    }
+    let recs = rows(&out.join("recommendations.csv"));
+    assert_eq!(recs[0]["optimised"], "false");
+}
+
 #[test]
 fn bad_sweeps_are_refused_with_the_field_or_file() {
     let m = mission("bad", SMALL);

@@ -27,6 +27,9 @@ pub struct CellResult {
     /// Probability of landing outside every keep-in zone or inside any keep-out zone (the default
     /// risk), with its 95% interval.
     pub risk: ZoneProbability,
+    /// Probability of landing outside every keep-in zone, with its 95% interval (None without
+    /// keep-in zones).
+    pub outside_keep_in: Option<ZoneProbability>,
     /// The same risk with each landing's inside/outside test smoothed over [`SMOOTHING_M`] of the
     /// zone boundaries: a continuous function of the settings, which the optimiser needs (the count
     /// itself moves in steps of one flight).
@@ -137,6 +140,22 @@ pub fn reduce_cell(
         1.0 - inside_some * outside_all
     };
     let n = points.len();
+    let outside_keep_in = (!keep_in.is_empty()).then(|| {
+        let k = points
+            .iter()
+            .filter(|p| !keep_in.iter().any(|z| z.contains(p[0], p[1])))
+            .count();
+        let (low, high) = crate::hazard::wilson_interval(k, n);
+        ZoneProbability {
+            name: "outside the keep-in area".into(),
+            kind: ZoneKind::KeepIn,
+            inside: k,
+            total: n,
+            probability: k as f64 / n as f64,
+            low,
+            high,
+        }
+    });
     let risk_smooth = points.iter().map(soft_bad).sum::<f64>() / n as f64;
     let (low, high) = crate::hazard::wilson_interval(bad, n);
     let risk = ZoneProbability {
@@ -174,6 +193,7 @@ pub fn reduce_cell(
         cep: [cep(0.5), cep(0.9), cep(0.99)],
         zones: zones_p,
         risk,
+        outside_keep_in,
         risk_smooth,
         target_distance_m,
         apogee_mean_m: mean,
@@ -289,7 +309,8 @@ pub fn optimise_rail(
             }
         }
     };
-    // Steps: 2 deg of elevation, 30 deg of azimuth. Tolerances: 0.2 deg, and a quarter of one
+    // Steps: 2 deg of elevation, 30 deg of azimuth. Tolerances: 0.5 deg (about what a launch rail is
+    // set to), and a quarter of one
     // flight's weight in the objective (finer differences are Monte Carlo noise).
     // A full circle of azimuths has no edge: the search runs over a window of two turns about the
     // start (each azimuth wrapped into 0..360 when flown), so that it can cross north.
@@ -315,7 +336,7 @@ pub fn optimise_rail(
         &[2.0, 30.0],
         &[limits.elevation_deg.0, az_lo],
         &[limits.elevation_deg.1, az_hi],
-        0.2,
+        0.5,
         0.25 / flights.max(1) as f64,
         max_eval,
     )

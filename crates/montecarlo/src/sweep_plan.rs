@@ -331,7 +331,7 @@ pub fn read(doc: &Value, path: &Path) -> Result<SweepPlan, McError> {
                     .into());
             }
             let mut tables = Vec::new();
-            let mut from_deg = None;
+            let (mut from_deg, mut speed_mps) = (None, None);
             for key in ["wind", "atmosphere", "turbulence"] {
                 if let Some(v) = f.raw(key) {
                     if !v.is_table() {
@@ -342,6 +342,7 @@ pub fn read(doc: &Value, path: &Path) -> Result<SweepPlan, McError> {
                     if key == "wind" {
                         let w = f.table("wind")?;
                         from_deg = number(&w, "from", D::Angle);
+                        speed_mps = number(&w, "speed", D::Speed);
                     }
                     tables.push((key.to_string(), v.clone()));
                 }
@@ -358,7 +359,7 @@ pub fn read(doc: &Value, path: &Path) -> Result<SweepPlan, McError> {
             f.finish(&["name", "wind", "atmosphere", "turbulence"])?;
             cases.push(WindCase {
                 name,
-                speed_mps: None,
+                speed_mps,
                 from_deg,
                 tables,
             });

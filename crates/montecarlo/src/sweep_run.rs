@@ -67,6 +67,8 @@ pub struct CellRow {
     pub risk_low: f64,
     pub risk_high: f64,
     pub risk_smooth: f64,
+    /// Probability of landing outside the keep-in area, with its interval (None without keep-in zones).
+    pub outside_keep_in: Option<ZoneRow>,
     pub zones: Vec<ZoneRow>,
     /// Mean distance of the landings from the recovery target (the pad when none is given), m.
     pub target_distance_m: f64,
@@ -144,6 +146,12 @@ fn row_of(case_index: usize, plan: &SweepPlan, el: f64, az: f64, c: &CellResult)
         risk_low: c.risk.low,
         risk_high: c.risk.high,
         risk_smooth: c.risk_smooth,
+        outside_keep_in: c.outside_keep_in.as_ref().map(|z| ZoneRow {
+            name: z.name.clone(),
+            probability: z.probability,
+            low: z.low,
+            high: z.high,
+        }),
         zones: c
             .zones
             .iter()
@@ -520,6 +528,9 @@ fn header(zones: &[Zone]) -> Vec<String> {
         "apogee_mean_m",
         "apogee_sd_m",
         "objective",
+        "p_outside_keep_in",
+        "p_outside_keep_in_low",
+        "p_outside_keep_in_high",
     ]
     .iter()
     .map(|s| s.to_string())
@@ -559,6 +570,14 @@ fn fields(r: &CellRow) -> Vec<String> {
         num(r.apogee_sd_m),
         format!("{:.9}", r.objective),
     ];
+    match &r.outside_keep_in {
+        Some(z) => {
+            f.push(num(z.probability));
+            f.push(num(z.low));
+            f.push(num(z.high));
+        }
+        None => f.extend([String::new(), String::new(), String::new()]),
+    }
     for z in &r.zones {
         f.push(num(z.probability));
         f.push(num(z.low));

@@ -117,7 +117,11 @@ fn optimiser_leans_the_rail_into_the_wind() {
     )
     .unwrap();
     // The budget is checked before each simplex step, which may use up to three more evaluations.
-    assert!(best.evaluations <= 43 && best.evaluations >= 3, "{}", best.evaluations);
+    assert!(
+        best.evaluations <= 43 && best.evaluations >= 3,
+        "{}",
+        best.evaluations
+    );
     let best = best.best;
     let az = best
         .settings
