@@ -84,16 +84,17 @@ pub fn build(dir: &Path, page: &mut Page) -> Result<(), HtmlError> {
     page.summary.push(Table::pairs("The sweep", rows));
 
     let rec = Csv::read_all(&dir.join("recommendations.csv"))?;
-    page.summary.push(Table {
-        title: "Recommended rail settings, one per wind case (recommendations.csv)".into(),
+    page.summary.push(recommended_table(&rec));
+    page.tables.push(Table {
+        title: "Recommended rail settings in full (recommendations.csv)".into(),
         note: Some(
-            "For each wind case, the rail elevation and azimuth that best meet the objective within the \
-             limits, and the outcome of flying it."
+            "Every column of recommendations.csv: the recommended cell, then how the optimiser found \
+             it and the grid's best cell it started from."
                 .into(),
         ),
         header: rec.header.clone(),
         rows: rec.display_rows(),
-        folded: false,
+        folded: true,
         class: "",
     });
     let cells = Csv::read_all(&dir.join("cells.csv"))?;
@@ -101,7 +102,7 @@ pub fn build(dir: &Path, page: &mut Page) -> Result<(), HtmlError> {
         title: "All cells (cells.csv)".into(),
         note: Some(format!(
             "{} cells: one row per wind case and rail setting, with its landing statistics, risk and \
-             objective (the recommendations are the table of section 2).",
+             objective (the recommendations are summarised in section 2).",
             cells.total_rows
         )),
         header: cells.header.clone(),
@@ -148,7 +149,11 @@ pub fn build(dir: &Path, page: &mut Page) -> Result<(), HtmlError> {
         heatmaps
             .iter()
             .find(|(file, _)| file == n)
-            .map(|(_, case)| format!("Wind case {case}: objective over rail elevation and azimuth"))
+            .map(|(_, case)| {
+                format!(
+                    "Wind case {case}: landing risk over rail azimuth and elevation (the recommended setting circled)"
+                )
+            })
     })?;
     super::attach(
         dir,
@@ -163,4 +168,115 @@ pub fn build(dir: &Path, page: &mut Page) -> Result<(), HtmlError> {
         &["sweep.json", "cells.csv", "recommendations.csv"],
     );
     Ok(())
+}
+
+/// The recommendations as a range safety officer reads them: per wind case the rail setting, the risk
+/// with its interval, each zone's share, the dispersion and how the setting was found.
+fn recommended_table(rec: &Csv) -> Table {
+    let col = |row: &[String], name: &str| -> Option<f64> {
+        rec.column(name)
+            .and_then(|i| row.get(i))
+            .and_then(|s| s.trim().parse::<f64>().ok())
+    };
+    let text = |row: &[String], name: &str| -> String {
+        rec.column(name)
+            .and_then(|i| row.get(i))
+            .cloned()
+            .unwrap_or_default()
+    };
+    let f = |x: Option<f64>, digits: usize| x.map_or("-".to_string(), |v| format!("{v:.digits$}"));
+    let pct = |x: Option<f64>| x.map_or("-".to_string(), |v| format!("{:.1}", 100.0 * v));
+    let zones: Vec<String> = rec
+        .header
+        .iter()
+        .filter(|h| h.starts_with("p[keep_out:") && h.ends_with(']'))
+        .cloned()
+        .collect();
+    let mut header: Vec<String> = [
+        "Wind case",
+        "Rail elevation (deg)",
+        "Rail azimuth (deg from north)",
+        "Risk % (95% interval)",
+        "Outside keep-in %",
+    ]
+    .iter()
+    .map(|s| s.to_string())
+    .collect();
+    for z in &zones {
+        header.push(format!("On {} %", &z["p[keep_out:".len()..z.len() - 1]));
+    }
+    for h in [
+        "CEP50 / CEP90 (m)",
+        "Mean landing E, N (m)",
+        "To target (m)",
+        "Apogee (m)",
+        "Found by",
+    ] {
+        header.push(h.into());
+    }
+    let rows = rec
+        .rows
+        .iter()
+        .map(|r| {
+            let mut v = vec![
+                text(r, "case"),
+                f(col(r, "rail_elevation_deg"), 1),
+                f(col(r, "rail_azimuth_deg"), 1),
+                format!(
+                    "{} ({}-{})",
+                    pct(col(r, "risk")),
+                    pct(col(r, "risk_low")),
+                    pct(col(r, "risk_high"))
+                ),
+                pct(col(r, "p_outside_keep_in")),
+            ];
+            for z in &zones {
+                v.push(pct(col(r, z)));
+            }
+            v.push(format!(
+                "{} / {}",
+                f(col(r, "cep50_m"), 0),
+                f(col(r, "cep90_m"), 0)
+            ));
+            v.push(format!(
+                "{}, {}",
+                f(col(r, "mean_landing_east_m"), 0),
+                f(col(r, "mean_landing_north_m"), 0)
+            ));
+            v.push(f(col(r, "target_distance_m"), 0));
+            v.push(format!(
+                "{} ± {}",
+                f(col(r, "apogee_mean_m"), 0),
+                f(col(r, "apogee_sd_m"), 0)
+            ));
+            v.push(match text(r, "optimised").as_str() {
+                "true" => format!(
+                    "optimiser, {} cells{}",
+                    text(r, "evaluations"),
+                    if text(r, "converged") == "true" {
+                        ", converged"
+                    } else {
+                        ", budget spent"
+                    }
+                ),
+                "false" => "grid".into(),
+                other => other.to_string(),
+            });
+            v
+        })
+        .collect();
+    Table {
+        title: "Recommended rail settings, one per wind case".into(),
+        note: Some(
+            "For each wind case, the rail elevation and azimuth that best meet the objective within the \
+             range's limits, and the outcome of flying them: the probability of landing outside the \
+             keep-in area or in a keep-out zone with its 95% Wilson interval, each keep-out zone's share, the \
+             dispersion and the apogee (mean ± sd)."
+                .into(),
+        ),
+        header,
+        rows,
+        folded: false,
+        class: "",
+    }
 }
