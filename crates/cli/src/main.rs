@@ -274,6 +274,7 @@ fn fly(
     let mut flight =
         apogee_flight::simulate(&mission).with_context(|| format!("flying {}", path.display()))?;
     flight.summary.mission_sha256 = spec.sha256.clone();
+    flight.summary.mission_file = path.display().to_string();
     let files = apogee_report::write_flight(&flight, &out)?;
     if !quiet {
         print_summary(&flight);

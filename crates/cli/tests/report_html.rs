@@ -250,6 +250,12 @@ fn report_of_a_flight() {
         html.contains(summary["mission_sha256"].as_str().unwrap()),
         "mission hash"
     );
+    // The mission file recorded by apogee fly is found and embedded, and still matches its hash.
+    assert!(summary["mission_file"]
+        .as_str()
+        .unwrap()
+        .ends_with("mission.toml"));
+    assert!(html.contains("its SHA-256 matches"), "mission text checked");
     let apogee = summary["apogee"]["altitude_agl_m"].as_f64().unwrap();
     assert!(
         html.contains(&format!("{apogee:.1}")),

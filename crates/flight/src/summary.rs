@@ -93,6 +93,8 @@ pub struct Summary {
     pub apogee_version: &'static str,
     /// SHA-256 of the mission file's bytes (filled by the caller that read the file).
     pub mission_sha256: String,
+    /// The mission file's path as given (filled by the caller that read the file).
+    pub mission_file: String,
     pub apogee: Apogee,
     pub liftoff: Liftoff,
     pub rail_exit: RailExit,
@@ -158,6 +160,7 @@ impl Summary {
             mission: m.name.clone(),
             apogee_version: env!("CARGO_PKG_VERSION"),
             mission_sha256: String::new(),
+            mission_file: String::new(),
             apogee: Apogee {
                 time_s: apogee.time_s,
                 altitude_agl_m: apogee.altitude_agl_m,

@@ -107,6 +107,9 @@ pub struct FlightRecord {
 /// What a run was, for `run.json`.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct RunInfo {
+    /// The version of apogee that ran it (a resume with another version is refused).
+    #[serde(default)]
+    pub apogee_version: String,
     pub mission: String,
     pub mission_sha256: String,
     pub flights: u64,
@@ -493,6 +496,7 @@ pub fn run(study: &Study, dir: &Path, opts: &RunOptions) -> Result<u64, McError>
         ));
     }
     let info = RunInfo {
+        apogee_version: env!("CARGO_PKG_VERSION").to_string(),
         mission: study.mission_path.display().to_string(),
         mission_sha256: study.mission_sha256.clone(),
         flights: opts.flights,
@@ -526,7 +530,7 @@ pub fn run(study: &Study, dir: &Path, opts: &RunOptions) -> Result<u64, McError>
         old_cmp.mission = info.mission.clone();
         if old_cmp != info {
             return Err(McError::Options(format!(
-                "{}: the run there differs (mission, -n, --seed, --shard or dispersions); --resume continues the same run only",
+                "{}: the run there differs (mission, -n, --seed, --shard, dispersions or apogee version); --resume continues the same run only",
                 info_path.display()
             )));
         }

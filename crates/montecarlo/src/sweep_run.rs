@@ -115,6 +115,8 @@ pub struct SweepRunOptions {
 
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 struct RunIdentity {
+    #[serde(default)]
+    apogee_version: String,
     mission_sha256: String,
     plan: String,
 }
@@ -224,6 +226,7 @@ pub fn run_sweep(
     std::fs::create_dir_all(dir).map_err(|e| io_err(dir, e))?;
     let id_path = dir.join("sweep-run.json");
     let identity = RunIdentity {
+        apogee_version: env!("CARGO_PKG_VERSION").to_string(),
         mission_sha256: study.mission_sha256.clone(),
         plan: format!("{plan:?}"),
     };
@@ -240,7 +243,7 @@ pub fn run_sweep(
         .map_err(|e| io_err(&id_path, e))?;
         if old != identity {
             return Err(McError::Options(format!(
-                "{}: the sweep there differs (mission, axes, flights, seed, zones or limits); --resume continues the same sweep only",
+                "{}: the sweep there differs (mission, axes, flights, seed, zones, limits or apogee version); --resume continues the same sweep only",
                 id_path.display()
             )));
         }

@@ -47,15 +47,12 @@ pub fn build(dir: &Path, page: &mut Page) -> Result<(), HtmlError> {
     )?;
     page.title = read::string(&s, "/mission").unwrap_or_else(|| "Flight".into());
     super::push_version(page, &s, "summary.json");
-    page.inputs.push((
-        "Mission SHA-256".into(),
-        read::string(&s, "/mission_sha256")
-            .unwrap_or_else(|| "not recorded in summary.json".into()),
-    ));
-    page.inputs.push((
-        "Mission file".into(),
-        "not recorded by apogee fly (see the mission name above)".into(),
-    ));
+    // The mission file and its hash, as summary.json records them (`mission` there is the name).
+    let inputs = serde_json::json!({
+        "mission": s.get("mission_file").and_then(|v| v.as_str()).filter(|p| !p.is_empty()),
+        "mission_sha256": s.get("mission_sha256"),
+    });
+    super::push_mission(page, dir, &inputs, "summary.json");
     page.inputs
         .push(("Seed".into(), "none (a single deterministic flight)".into()));
 
