@@ -330,7 +330,7 @@ fn bad_sweeps_are_refused_with_the_field_or_file() {
     let o = out.to_str().unwrap();
     let e = fails(&["sweep", ms, "--out", o, "--elevation", "95"]);
     assert!(
-        e.contains("sweep.rail_elevation[0]") && e.contains("0 to 90"),
+        e.contains("sweep.rail_elevation[0]") && e.contains("1 to 90"),
         "{e}"
     );
     let e = fails(&["sweep", ms, "--out", o, "--wind-from", "0:x:30"]);
@@ -349,4 +349,61 @@ fn bad_sweeps_are_refused_with_the_field_or_file() {
     let typo = mission("typo", "[sweep]\nflight = 10\n");
     let e = fails(&["sweep", typo.to_str().unwrap(), "--out", o]);
     assert!(e.contains("sweep.flight"), "{e}");
+}
+
+/// Forecast hours from a reanalysis file: the ERA5 file of EuRoC 2023 holds several hours, and two of
+/// them are two wind cases of Cavour's flight (validation/cavour_2023, whose rail is given by
+/// inclination and heading: the sweep's rail settings replace them). Needs the reference data.
+#[test]
+fn forecast_hours_from_a_weather_file() {
+    let reference = common::reference_dir();
+    let weather = reference.join("weather/euroc_2023_all_windows.nc");
+    if !weather.is_file() {
+        eprintln!("skipped: no reference data at {}", reference.display());
+        return;
+    }
+    let text =
+        std::fs::read_to_string(common::repo_root().join("validation/cavour_2023/mission.toml"))
+            .unwrap();
+    let forecast = |hour: &str| {
+        format!(
+            "[[sweep.forecast]]\nname = \"{hour}\"\natmosphere = {{ model = \"weather\", file = \"${{APOGEE_REFERENCE_DIR}}/weather/euroc_2023_all_windows.nc\", time = \"2023-10-13T{hour}:00Z\" }}\n"
+        )
+    };
+    let m = common::temp_mission(
+        "sweep-weather",
+        &format!(
+            "{text}\n[sweep]\nflights = 3\noptimise = false\nrail_elevation = [\"82 deg\", \"86 deg\"]\n{}{}",
+            forecast("09"),
+            forecast("15")
+        ),
+    );
+    let out = out_dir("weather");
+    let o = apogee()
+        .args([
+            "sweep",
+            m.to_str().unwrap(),
+            "--out",
+            out.to_str().unwrap(),
+            "-q",
+        ])
+        .env("APOGEE_REFERENCE_DIR", &reference)
+        .output()
+        .unwrap();
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let cells = rows(&out.join("cells.csv"));
+    assert_eq!(cells.len(), 4);
+    assert_eq!(
+        cells.iter().map(|c| c["case"].as_str()).collect::<Vec<_>>(),
+        ["09", "09", "15", "15"]
+    );
+    // The mission's heading (133 deg) is the grid's azimuth; its inclination is replaced.
+    assert!(cells.iter().all(|c| num(c, "rail_azimuth_deg") == 133.0));
+    assert_eq!(num(&cells[0], "rail_elevation_deg"), 82.0);
+    // Different hours, different winds, different landings; a lower rail lands farther out.
+    let d = |c: &std::collections::HashMap<String, String>| {
+        num(c, "mean_landing_east_m").hypot(num(c, "mean_landing_north_m"))
+    };
+    assert!((d(&cells[1]) - d(&cells[3])).abs() > 1.0);
+    assert!(d(&cells[0]) > d(&cells[1]), "{:?} {:?}", cells[0], cells[1]);
 }

@@ -172,6 +172,19 @@ impl Study {
             }
         }
         for (path, v) in settings {
+            // The rail's angles have other names in the mission file (inclination, heading): the
+            // setting replaces them.
+            let alias = match *path {
+                "rail.elevation" => Some("inclination"),
+                "rail.azimuth" => Some("heading"),
+                _ => None,
+            };
+            if let (Some(a), Some(rail)) = (
+                alias,
+                doc.get_mut("rail").and_then(toml::Value::as_table_mut),
+            ) {
+                rail.remove(a);
+            }
             if !crate::docpath::write(&mut doc, path, *v) {
                 return Err(McError::Options(format!(
                     "{}: cannot set {path} = {v}: the path does not fit the mission",

@@ -301,8 +301,12 @@ pub fn read(doc: &Value, path: &Path) -> Result<SweepPlan, McError> {
     // The mission's own wind and rail, the defaults of the axes.
     let wind = root.opt_table("wind")?;
     let rail = root.table("rail")?;
-    let mission_elevation = number(&rail, "elevation", D::Angle).unwrap_or(90.0);
-    let mission_azimuth = number(&rail, "azimuth", D::Angle).unwrap_or(0.0);
+    let mission_elevation = number(&rail, "elevation", D::Angle)
+        .or_else(|| number(&rail, "inclination", D::Angle))
+        .unwrap_or(90.0);
+    let mission_azimuth = number(&rail, "azimuth", D::Angle)
+        .or_else(|| number(&rail, "heading", D::Angle))
+        .unwrap_or(0.0);
     let speeds = axis(s, "wind_speed", D::Speed, Bound::NonNegative)?;
     let froms = axis(s, "wind_from", D::Angle, Bound::Range(-360.0, 720.0))?;
     let forecasts = s.tables("forecast")?;
@@ -409,7 +413,7 @@ pub fn read(doc: &Value, path: &Path) -> Result<SweepPlan, McError> {
             }
         }
     }
-    let elevations_deg = axis(s, "rail_elevation", D::Angle, Bound::Range(0.0, 90.0))?
+    let elevations_deg = axis(s, "rail_elevation", D::Angle, Bound::Range(1.0, 90.0))?
         .unwrap_or(vec![mission_elevation]);
     let azimuth_reference = match s.opt_choice("rail_azimuth_reference", &["north", "wind"])? {
         Some("wind") => AzimuthReference::Wind,
@@ -486,7 +490,7 @@ pub fn read(doc: &Value, path: &Path) -> Result<SweepPlan, McError> {
         (0.0, 360.0),
     );
     if let Some(l) = s.opt_table("limits")? {
-        if let Some(e) = pair(&l, "elevation", D::Angle, Bound::Range(0.0, 90.0))? {
+        if let Some(e) = pair(&l, "elevation", D::Angle, Bound::Range(1.0, 90.0))? {
             el_lim = e;
         }
         if let Some(a) = pair(&l, "azimuth", D::Angle, Bound::Range(-360.0, 720.0))? {
@@ -599,7 +603,7 @@ mod tests {
             .unwrap_err()
             .to_string();
         assert!(
-            e.contains("sweep.rail_elevation[0]") && e.contains("0 to 90"),
+            e.contains("sweep.rail_elevation[0]") && e.contains("1 to 90"),
             "{e}"
         );
         let e = plan(&format!(
