@@ -183,12 +183,6 @@ fn read_journal<T: for<'de> Deserialize<'de>>(path: &Path) -> Result<Vec<T>, McE
         .collect())
 }
 
-fn append(file: &mut std::fs::File, path: &Path, v: &impl Serialize) -> Result<(), McError> {
-    let line = serde_json::to_string(v).map_err(|e| io_err(path, e))?;
-    writeln!(file, "{line}").map_err(|e| io_err(path, e))?;
-    file.flush().map_err(|e| io_err(path, e))
-}
-
 fn open_append(path: &Path, fresh: bool) -> Result<std::fs::File, McError> {
     if fresh {
         std::fs::write(path, "").map_err(|e| io_err(path, e))?;
@@ -267,15 +261,34 @@ pub fn run_sweep(
     } else {
         read_journal(&recs_path)?
     };
-    // Rewrite the journals with their complete lines only.
-    let mut cells_file = open_append(&cells_path, true)?;
-    for r in &done_cells {
-        append(&mut cells_file, &cells_path, r)?;
-    }
-    let mut recs_file = open_append(&recs_path, true)?;
-    for r in &done_recs {
-        append(&mut recs_file, &recs_path, r)?;
-    }
+    // Rewrite the journals with their complete lines only, each through a temporary file renamed
+    // over it, so that a stop during the rewrite loses nothing.
+    let rewrite = |path: &Path, lines: &[&dyn erased::Line]| -> Result<std::fs::File, McError> {
+        let tmp = path.with_extension("jsonl.tmp");
+        let mut f = open_append(&tmp, true)?;
+        for l in lines {
+            let line = l.line().map_err(|e| io_err(&tmp, e))?;
+            writeln!(f, "{line}").map_err(|e| io_err(&tmp, e))?;
+        }
+        f.sync_all().map_err(|e| io_err(&tmp, e))?;
+        drop(f);
+        std::fs::rename(&tmp, path).map_err(|e| io_err(path, e))?;
+        open_append(path, false)
+    };
+    let cells_file = rewrite(
+        &cells_path,
+        &done_cells
+            .iter()
+            .map(|r| r as &dyn erased::Line)
+            .collect::<Vec<_>>(),
+    )?;
+    let recs_file = rewrite(
+        &recs_path,
+        &done_recs
+            .iter()
+            .map(|r| r as &dyn erased::Line)
+            .collect::<Vec<_>>(),
+    )?;
 
     let n = plan.flights;
     let opt_budget = if plan.optimise {
