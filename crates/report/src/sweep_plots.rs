@@ -2,7 +2,7 @@
 //! the recommended settings' landings among the hazard zones, and the same in Google Earth.
 
 use crate::kml::{escape_xml, finite2, region_placemark, styles, tuple};
-use crate::mc_plots::{drawable, equal_scale, err_for, finite_range, CURVE_COLOURS};
+use crate::mc_plots::{drawable, equal_scale, err_for, finite_range, legend_box, CURVE_COLOURS};
 use crate::ReportError;
 use plotters::prelude::*;
 use std::fmt::Write as _;
@@ -153,13 +153,7 @@ pub fn heatmap(
             .map_err(|e| err(&e))?
             .label("recommended (optimiser)")
             .legend(|(x, y)| Circle::new((x + 10, y), 5, BLACK.stroke_width(2)));
-        chart
-            .configure_series_labels()
-            .position(SeriesLabelPosition::UpperRight)
-            .background_style(WHITE.mix(0.85))
-            .border_style(BLACK)
-            .draw()
-            .map_err(|e| err(&e))?;
+        legend_box(&mut chart, SeriesLabelPosition::UpperRight).map_err(|e| err(&e))?;
     }
     // The colour bar: the risk scale from 0 to 100%.
     let mut bar = ChartBuilder::on(&bar_area)
@@ -308,13 +302,7 @@ pub fn zone_map(
             .label("recovery target")
             .legend(|(x, y)| Cross::new((x + 10, y), 5, BLACK.stroke_width(2)));
     }
-    chart
-        .configure_series_labels()
-        .position(SeriesLabelPosition::UpperRight)
-        .background_style(WHITE.mix(0.85))
-        .border_style(BLACK)
-        .draw()
-        .map_err(|e| err(&e))?;
+    legend_box(&mut chart, SeriesLabelPosition::UpperRight).map_err(|e| err(&e))?;
     root.present().map_err(|e| err(&e))?;
     Ok(())
 }
