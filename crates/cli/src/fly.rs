@@ -149,6 +149,21 @@ fn print_summary(f: &apogee_flight::Flight) {
         .map(|e| format!("{} {:.2}", e.name, e.time_s))
         .collect();
     println!("  events          {}", ev.join(", "));
+    for b in &s.bodies {
+        println!(
+            "  stage {:<9} separated at {:.2} s ({:.0} m AGL, {:.1} m/s, {:.2} kg); highest {:.0} m AGL; landed {:.1} s, {} ({:.0} m from the pad) at {:.1} m/s",
+            b.name,
+            b.separation.time_s,
+            b.separation.altitude_agl_m,
+            b.separation.speed_mps,
+            b.mass_kg,
+            b.apogee.altitude_agl_m,
+            b.landing.time_s,
+            offset(b.landing.east_m, b.landing.north_m),
+            b.landing.distance_m,
+            b.landing.speed_mps
+        );
+    }
 }
 
 #[cfg(test)]

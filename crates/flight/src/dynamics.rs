@@ -24,7 +24,7 @@ use apogee_environment::{AirState, Local};
 use nalgebra::{Matrix3, Vector3};
 
 use crate::mass::MassState;
-use crate::mission::Mission;
+use crate::mission::{Mission, Vehicle};
 use crate::rigid_body::{self, FrameEffects, Loads, MassProperties};
 
 pub const ASCENT_STATES: usize = rigid_body::STATES;
@@ -50,7 +50,7 @@ pub struct Diagnostics {
 /// Cached per-flight constants of the ascent equations.
 pub struct Ascent<'a> {
     m: &'a Mission,
-    burn_time: f64,
+    vehicle: &'a Vehicle,
     area: f64,
     diameter: f64,
     x_nozzle: f64,
@@ -106,13 +106,19 @@ pub fn rotation(y: &[f64; ASCENT_STATES]) -> Matrix3<f64> {
 }
 
 impl<'a> Ascent<'a> {
+    /// The ascent equations of the mission's vehicle (on the pad: the whole stack).
     pub fn new(m: &'a Mission) -> Self {
+        Self::of(m, &m.vehicle)
+    }
+
+    /// The ascent equations of `vehicle` in the mission's environment.
+    pub fn of(m: &'a Mission, vehicle: &'a Vehicle) -> Self {
         Ascent {
             m,
-            burn_time: m.vehicle.motor.burn_time(),
-            area: m.vehicle.aero.reference_area_m2,
-            diameter: m.vehicle.aero.reference_diameter_m,
-            x_nozzle: m.vehicle.motor_position_m,
+            vehicle,
+            area: vehicle.aero.reference_area_m2,
+            diameter: vehicle.aero.reference_diameter_m,
+            x_nozzle: vehicle.motor_position_m,
             omega_earth: earth_rotation_vector(m),
         }
     }
@@ -131,7 +137,7 @@ impl<'a> Ascent<'a> {
         diag: Option<&mut Diagnostics>,
     ) -> [f64; ASCENT_STATES] {
         let m = self.m;
-        let veh = &m.vehicle;
+        let veh = self.vehicle;
         let aero = &veh.aero;
         let r = v3(y, 0);
         let v = v3(y, 3);
@@ -148,16 +154,14 @@ impl<'a> Ascent<'a> {
         let rho = air.density_kg_m3;
         let qdyn = 0.5 * rho * speed * speed;
         let ms = veh.mass_state(t);
-        let powered = t < self.burn_time;
+        let powered = veh.burning(t);
 
         let mut f: Vector3<f64> = Vector3::zeros();
         let mut mom: Vector3<f64> = Vector3::zeros();
 
         // Thrust along the body axis, corrected for ambient pressure (Sutton & Biblarz eq. 2-14).
         let thrust = if powered {
-            veh.motor.thrust_at(t, air.pressure_pa).max(0.0)
-                * veh.thrust_scale
-                * m.perturbation.thrust(t)
+            veh.thrust_at(t, air.pressure_pa) * m.perturbation.thrust(t)
         } else {
             0.0
         };
@@ -269,22 +273,34 @@ impl<'a> Ascent<'a> {
 /// The 3-DOF point-mass descent.
 pub struct Descent<'a> {
     m: &'a Mission,
+    vehicle: &'a Vehicle,
     area: f64,
-    burn_time: f64,
     omega_earth: Vector3<f64>,
     /// Sum of C_D S of the open parachutes.
     pub chute_cds: f64,
 }
 
 impl<'a> Descent<'a> {
+    /// The descent equations of the mission's vehicle.
     pub fn new(m: &'a Mission) -> Self {
+        Self::of(m, &m.vehicle)
+    }
+
+    /// The descent equations of `vehicle` in the mission's environment.
+    pub fn of(m: &'a Mission, vehicle: &'a Vehicle) -> Self {
         Descent {
             m,
-            area: m.vehicle.aero.reference_area_m2,
-            burn_time: m.vehicle.motor.burn_time(),
+            vehicle,
+            area: vehicle.aero.reference_area_m2,
             chute_cds: 0.0,
             omega_earth: earth_rotation_vector(m),
         }
+    }
+
+    /// Flies on with another vehicle (the one left when a stage separates); the open parachutes stay.
+    pub fn set_vehicle(&mut self, vehicle: &'a Vehicle) {
+        self.vehicle = vehicle;
+        self.area = vehicle.aero.reference_area_m2;
     }
 
     pub fn derivative(
@@ -302,9 +318,9 @@ impl<'a> Descent<'a> {
         let v_air = v - wind_world(m, &local, t);
         let speed = v_air.norm();
         let mach = speed / air.speed_of_sound_mps;
-        let ms = m.vehicle.mass_state(t);
-        let aero = &m.vehicle.aero;
-        let powered = t < self.burn_time;
+        let ms = self.vehicle.mass_state(t);
+        let aero = &self.vehicle.aero;
+        let powered = self.vehicle.burning(t);
         let friction = aero.table.friction_correction(
             mach,
             0.0,
@@ -322,9 +338,7 @@ impl<'a> Descent<'a> {
         // "Modeling and Simulation of Aerospace Vehicle Dynamics", 2nd ed., ch. 8), with the thrust corrected for
         // the ambient pressure as in the ascent (Sutton & Biblarz eq. 2-14).
         let thrust = if powered {
-            m.vehicle.motor.thrust_at(t, air.pressure_pa).max(0.0)
-                * m.vehicle.thrust_scale
-                * m.perturbation.thrust(t)
+            self.vehicle.thrust_at(t, air.pressure_pa) * m.perturbation.thrust(t)
         } else {
             0.0
         };

@@ -23,6 +23,8 @@ pub enum FlightError {
         max_time_s: f64,
         altitude_agl_m: f64,
     },
+    #[error("the stage '{stage}' separates at t = {t:.3} s, while the rocket is still on the rail; separate it later (stages.separation)")]
+    SeparationOnRail { stage: String, t: f64 },
     #[error("invalid mission: {0}")]
     Invalid(String),
 }

@@ -19,12 +19,13 @@ pub mod recorder;
 pub mod recovery;
 pub mod rigid_body;
 mod segment;
+pub mod separation;
 pub mod simulate;
 pub mod summary;
 pub mod trajectory;
 
 pub use error::FlightError;
-pub use mission::{Aerodynamics, Mission, Rail, SimOptions, Site, Vehicle};
+pub use mission::{Aerodynamics, Mission, Rail, SimOptions, Site, Stage, Vehicle};
 pub use perturbation::{Perturbation, Series};
 pub use recovery::{Parachute, Trigger};
 pub use simulate::simulate;

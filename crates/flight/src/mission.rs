@@ -82,6 +82,12 @@ pub struct Vehicle {
     pub thrust_scale: f64,
     /// Derived from the fields above by [`Vehicle::new`].
     pub inertia_history: crate::mass::InertiaHistory,
+    /// Flight time of the motor's ignition \[s\]: 0 for a motor lit on the pad, later for an upper stage's
+    /// air-start. Before it the motor is full and gives no thrust.
+    pub ignition_s: f64,
+    /// The stage whose motor this is, when it is not the top stage's: its events are then named
+    /// `<stage>_ignition` and `<stage>_burnout` (the top stage's are `ignition` and `burnout`).
+    pub motor_stage: Option<String>,
 }
 
 impl Vehicle {
@@ -106,10 +112,44 @@ impl Vehicle {
             aero,
             thrust_scale: 1.0,
             inertia_history: crate::mass::InertiaHistory::placeholder(),
+            ignition_s: 0.0,
+            motor_stage: None,
         };
         v.inertia_history = crate::mass::InertiaHistory::new(&v)?;
         Ok(v)
     }
+
+    /// The same vehicle with its motor lit at flight time `ignition_s`.
+    pub fn ignited_at(mut self, ignition_s: f64) -> Self {
+        self.ignition_s = ignition_s;
+        self
+    }
+
+    /// The name of the motor's event `what` (`ignition`, `burnout`): prefixed with its stage's name unless it
+    /// is the top stage's motor.
+    pub fn motor_event(&self, what: &str) -> String {
+        match &self.motor_stage {
+            Some(stage) => format!("{stage}_{what}"),
+            None => what.to_string(),
+        }
+    }
+}
+
+/// A stage below the top one, and what its separation leaves: the vehicle flying on above it and the spent
+/// stage as a body of its own.
+#[derive(Debug, Clone)]
+pub struct Stage {
+    pub name: String,
+    /// Flight time of the separation \[s\] (the stage's burnout plus its delay, or a time).
+    pub separation_s: f64,
+    /// The vehicle above the stage, flying on after the separation (positions from the same nose tip).
+    pub upper: Vehicle,
+    /// The spent stage alone, its positions from its own forward end.
+    pub spent: Vehicle,
+    /// The spent stage's forward end aft of the nose tip of the vehicle it leaves \[m\].
+    pub spent_offset_m: f64,
+    /// The spent stage's own recovery.
+    pub spent_parachutes: Vec<Parachute>,
 }
 
 /// How to integrate and what to write.
@@ -140,8 +180,13 @@ pub struct Mission {
     /// Frozen turbulence field over altitude above the pad, added to the mean wind.
     pub turbulence: Option<DrydenField>,
     pub rail: Rail,
+    /// The vehicle on the pad: the whole stack when there are stages.
     pub vehicle: Vehicle,
+    /// The top stage's recovery (the stack carries it until the stages have gone).
     pub parachutes: Vec<Parachute>,
+    /// The stages below the top one, in the order they separate (the bottom stage first); empty for a
+    /// single-stage rocket.
+    pub stages: Vec<Stage>,
     pub options: SimOptions,
     /// Time-varying random error of this flight (none for the nominal flight).
     pub perturbation: crate::perturbation::Perturbation,

@@ -3,7 +3,7 @@
 use serde::Serialize;
 
 use crate::error::FlightError;
-use crate::mission::Mission;
+use crate::mission::{Mission, Vehicle};
 use crate::simulate::Maxima;
 use crate::trajectory::EventRecord;
 
@@ -103,6 +103,76 @@ pub struct Summary {
     pub landing: Landing,
     pub motor: MotorInfo,
     pub events: Vec<EventTime>,
+    /// The spent stages, in the order they separated (absent for a single-stage rocket).
+    #[serde(skip_serializing_if = "Vec::is_empty")]
+    pub bodies: Vec<BodySummary>,
+}
+
+/// Where a body was at an event.
+#[derive(Debug, Clone, Serialize, PartialEq)]
+pub struct EventPoint {
+    pub time_s: f64,
+    pub altitude_agl_m: f64,
+    pub speed_mps: f64,
+}
+
+/// A spent stage's flight, from its separation to its landing.
+#[derive(Debug, Clone, Serialize, PartialEq)]
+pub struct BodySummary {
+    pub name: String,
+    /// Its mass when it separated.
+    pub mass_kg: f64,
+    pub separation: EventPoint,
+    /// Its highest point: its own apogee when it separated still climbing, else the separation.
+    pub apogee: EventPoint,
+    pub landing: Landing,
+    pub events: Vec<EventTime>,
+}
+
+impl BodySummary {
+    pub(crate) fn build(
+        name: &str,
+        vehicle: &Vehicle,
+        events: &[EventRecord],
+    ) -> Result<Self, FlightError> {
+        let separation = find(events, "separation")?;
+        let landing = find(events, "landing")?;
+        let apogee = events
+            .iter()
+            .find(|e| e.name == "apogee")
+            .unwrap_or(separation);
+        let point = |e: &EventRecord| EventPoint {
+            time_s: e.time_s,
+            altitude_agl_m: e.altitude_agl_m,
+            speed_mps: e.speed_mps,
+        };
+        Ok(BodySummary {
+            name: name.to_string(),
+            mass_kg: vehicle.mass_state(separation.time_s).mass_kg,
+            separation: point(separation),
+            apogee: point(apogee),
+            landing: landing_of(landing),
+            events: events
+                .iter()
+                .map(|e| EventTime {
+                    name: e.name.clone(),
+                    time_s: e.time_s,
+                })
+                .collect(),
+        })
+    }
+}
+
+fn landing_of(landing: &EventRecord) -> Landing {
+    Landing {
+        time_s: landing.time_s,
+        east_m: landing.east_m,
+        north_m: landing.north_m,
+        distance_m: landing.east_m.hypot(landing.north_m),
+        latitude_deg: landing.latitude_deg,
+        longitude_deg: landing.longitude_deg,
+        speed_mps: landing.speed_mps,
+    }
 }
 
 fn find<'e>(events: &'e [EventRecord], name: &str) -> Result<&'e EventRecord, FlightError> {
@@ -128,8 +198,10 @@ pub fn barometric_agl(m: &Mission, altitude_asl_m: f64) -> f64 {
 }
 
 impl Summary {
+    /// The summary of the main body, whose vehicle at the end of its flight is `vehicle` (the top stage).
     pub(crate) fn build(
         m: &Mission,
+        vehicle: &Vehicle,
         events: &[EventRecord],
         max: &Maxima,
     ) -> Result<Self, FlightError> {
@@ -145,8 +217,7 @@ impl Summary {
         // The events' own positions, located exactly in time (not the nearest output row).
         let geo = |e: &EventRecord| (e.latitude_deg, e.longitude_deg);
         let (alat, alon) = geo(apogee);
-        let (llat, llon) = geo(landing);
-        let motor = &m.vehicle.motor;
+        let motor = &vehicle.motor;
         Ok(Summary {
             mission: m.name.clone(),
             apogee_version: env!("CARGO_PKG_VERSION"),
@@ -174,7 +245,7 @@ impl Summary {
             },
             burnout: match burnout {
                 Some(b) => Burnout { time_s: b.time_s, altitude_agl_m: b.altitude_agl_m, speed_mps: b.speed_mps },
-                None => Burnout { time_s: motor.burn_time(), altitude_agl_m: f64::NAN, speed_mps: f64::NAN },
+                None => Burnout { time_s: vehicle.burnout_s(), altitude_agl_m: f64::NAN, speed_mps: f64::NAN },
             },
             max: Max {
                 speed_mps: max.speed_mps,
@@ -184,15 +255,7 @@ impl Summary {
                 dynamic_pressure_pa: max.dynamic_pressure_pa,
                 note: "maxima from liftoff to apogee, over every integrator step and output sample",
             },
-            landing: Landing {
-                time_s: landing.time_s,
-                east_m: landing.east_m,
-                north_m: landing.north_m,
-                distance_m: landing.east_m.hypot(landing.north_m),
-                latitude_deg: llat,
-                longitude_deg: llon,
-                speed_mps: landing.speed_mps,
-            },
+            landing: landing_of(landing),
             motor: MotorInfo {
                 name: motor.name().to_string(),
                 classification: motor.classification(),
@@ -201,6 +264,7 @@ impl Summary {
                 propellant_mass_kg: motor.initial_propellant_mass(),
             },
             events: events.iter().map(|e| EventTime { name: e.name.clone(), time_s: e.time_s }).collect(),
+            bodies: Vec::new(),
         })
     }
 }

@@ -2,7 +2,7 @@
 
 use serde::Serialize;
 
-use crate::summary::Summary;
+use crate::summary::{BodySummary, Summary};
 
 /// An event located in time by root finding on the integrator's dense output (or a scheduled time).
 #[derive(Debug, Clone, Serialize, PartialEq)]
@@ -85,13 +85,35 @@ pub struct SolverStats {
     pub fixed_step_error: f64,
 }
 
-/// A flown mission.
+impl SolverStats {
+    /// Adds another body's work.
+    pub fn add(&mut self, other: &SolverStats) {
+        self.steps += other.steps;
+        self.rejected += other.rejected;
+        self.evaluations += other.evaluations;
+        self.fixed_step_error = self.fixed_step_error.max(other.fixed_step_error);
+    }
+}
+
+/// A flown mission: the main body's record (the top stage, and the stack it starts in), and the spent stages'.
 #[derive(Debug, Clone)]
 pub struct Flight {
     pub events: Vec<EventRecord>,
     pub trajectory: Vec<Sample>,
     pub summary: Summary,
+    /// The solver's work over every body.
     pub stats: SolverStats,
+    /// The spent stages, in the order they separated (empty for a single-stage rocket).
+    pub bodies: Vec<BodyFlight>,
+}
+
+/// A spent stage's flight from its separation to its landing.
+#[derive(Debug, Clone)]
+pub struct BodyFlight {
+    pub name: String,
+    pub events: Vec<EventRecord>,
+    pub trajectory: Vec<Sample>,
+    pub summary: BodySummary,
 }
 
 impl Flight {

@@ -104,6 +104,7 @@ pub fn simple_mission(latitude_deg: f64, cd: f64, earth: EarthKind, rotation: bo
             max_time_s: 1000.0,
             earth_rotation: rotation,
         },
+        stages: Vec::new(),
         perturbation: Default::default(),
     }
 }

@@ -215,55 +215,26 @@ fn build_with(spec: &MissionSpec, cache: Option<&BuildCache>) -> Result<Mission,
     };
     check_geometry(spec)?;
     let vehicle = build_vehicle(spec, cache)?;
+    let stage_events: Vec<String> = spec
+        .stages
+        .iter()
+        .flat_map(|st| ["separation", "burnout", "ignition"].map(|e| format!("{}_{e}", st.name)))
+        .chain((!spec.stages.is_empty()).then(|| "ignition".to_string()))
+        .collect();
+    let parachutes = build_parachutes(
+        spec,
+        &spec.parachutes,
+        "parachutes",
+        &["liftoff", "rail_exit", "burnout", "apogee"],
+        &stage_events,
+    )?;
+    let (vehicle, stages) = if spec.stages.is_empty() {
+        (vehicle, Vec::new())
+    } else {
+        crate::staging::build_stages(spec, vehicle, cache)?
+    };
     if rail.buttons_m[1] > vehicle.motor_position_m + 1e-9 {
         return Err(model_err(spec, "rail.buttons", format!("the aft button at {} m is behind the nozzle exit at {} m; buttons must be on the airframe", rail.buttons_m[1], vehicle.motor_position_m)));
-    }
-    let parachutes = spec
-        .parachutes
-        .iter()
-        .map(|p| Parachute {
-            name: p.name.clone(),
-            cd_s_m2: p.cd_s_m2,
-            lag_s: p.lag_s,
-            releases: p.releases.clone(),
-            trigger: match &p.trigger {
-                TriggerSpec::Apogee => Trigger::Apogee,
-                TriggerSpec::Altitude { altitude_agl_m } => Trigger::AltitudeDescending {
-                    altitude_agl_m: *altitude_agl_m,
-                },
-                TriggerSpec::After { event, delay_s } => Trigger::After {
-                    event: event.clone(),
-                    delay_s: *delay_s,
-                },
-            },
-        })
-        .collect::<Vec<_>>();
-    for (i, p) in parachutes.iter().enumerate() {
-        for (k, r) in p.releases.iter().enumerate() {
-            if r == &p.name || !parachutes.iter().any(|q| &q.name == r) {
-                return Err(MissionError::Field {
-                    file: spec.file.display().to_string(),
-                    field: format!("parachutes[{i}].releases[{k}]"),
-                    value: format!("\"{r}\""),
-                    accepted: "the name of another parachute of this mission".into(),
-                });
-            }
-        }
-        if let Trigger::After { event, .. } = &p.trigger {
-            let known = ["liftoff", "rail_exit", "burnout", "apogee"].contains(&event.as_str())
-                || parachutes
-                    .iter()
-                    .any(|q| &q.name == event && q.name != p.name);
-            if !known {
-                return Err(MissionError::Field {
-                    file: spec.file.display().to_string(),
-                    field: format!("parachutes[{i}].trigger.after"),
-                    value: format!("\"{event}\""),
-                    accepted: "liftoff, rail_exit, burnout, apogee, or another parachute's name"
-                        .into(),
-                });
-            }
-        }
     }
     let sim = &spec.simulation;
     let method = match sim.method {
@@ -330,11 +301,78 @@ fn build_with(spec: &MissionSpec, cache: Option<&BuildCache>) -> Result<Mission,
         vehicle,
         parachutes,
         options,
+        stages,
         perturbation: Default::default(),
     })
 }
 
 /// The atmosphere, and the weather profile it came from (for its winds).
+/// A body's parachutes, their releases and the events their delayed triggers name checked (`field`: where they
+/// are in the mission, e.g. `parachutes`, `stages[0].parachutes`).
+pub(crate) fn build_parachutes(
+    spec: &MissionSpec,
+    specs: &[ParachuteSpec],
+    field: &str,
+    events: &[&str],
+    more_events: &[String],
+) -> Result<Vec<Parachute>, MissionError> {
+    let parachutes = specs
+        .iter()
+        .map(|p| Parachute {
+            name: p.name.clone(),
+            cd_s_m2: p.cd_s_m2,
+            lag_s: p.lag_s,
+            releases: p.releases.clone(),
+            trigger: match &p.trigger {
+                TriggerSpec::Apogee => Trigger::Apogee,
+                TriggerSpec::Altitude { altitude_agl_m } => Trigger::AltitudeDescending {
+                    altitude_agl_m: *altitude_agl_m,
+                },
+                TriggerSpec::After { event, delay_s } => Trigger::After {
+                    event: event.clone(),
+                    delay_s: *delay_s,
+                },
+            },
+        })
+        .collect::<Vec<_>>();
+    for (i, p) in parachutes.iter().enumerate() {
+        for (k, r) in p.releases.iter().enumerate() {
+            if r == &p.name || !parachutes.iter().any(|q| &q.name == r) {
+                return Err(MissionError::Field {
+                    file: spec.file.display().to_string(),
+                    field: format!("{field}[{i}].releases[{k}]"),
+                    value: format!("\"{r}\""),
+                    accepted: "the name of another parachute of this mission".into(),
+                });
+            }
+        }
+        if let Trigger::After { event, .. } = &p.trigger {
+            let known = events.contains(&event.as_str())
+                || more_events.contains(event)
+                || parachutes
+                    .iter()
+                    .any(|q| &q.name == event && q.name != p.name);
+            if !known {
+                return Err(MissionError::Field {
+                    file: spec.file.display().to_string(),
+                    field: format!("{field}[{i}].trigger.after"),
+                    value: format!("\"{event}\""),
+                    accepted: format!(
+                        "{}, or another parachute's name",
+                        events
+                            .iter()
+                            .copied()
+                            .chain(more_events.iter().map(String::as_str))
+                            .collect::<Vec<_>>()
+                            .join(", ")
+                    ),
+                });
+            }
+        }
+    }
+    Ok(parachutes)
+}
+
 fn build_atmosphere(spec: &MissionSpec) -> Result<(Atmosphere, Option<Profile>), MissionError> {
     match &spec.atmosphere {
         AtmosphereSpec::Standard => Ok((Atmosphere::Standard(StandardAtmosphere), None)),
@@ -415,44 +453,88 @@ fn read_cd(
     }
 }
 
-fn build_vehicle(spec: &MissionSpec, cache: Option<&BuildCache>) -> Result<Vehicle, MissionError> {
-    let r = &spec.rocket;
-    let aero_key = || {
-        format!(
-            "{:?}|{:?}|{:?}|{:?}|{:?}|{:?}|{:?}|{:?}|{}",
-            r.nose,
-            r.body_tubes,
-            r.transitions,
-            r.fins,
-            r.drag,
-            r.rasaero,
-            r.reference_diameter_m,
-            spec.motor.nozzle_exit_diameter_m,
-            spec.site.elevation_m
-        )
-    };
-    let table = cached(cache.map(|c| &c.aero), aero_key, || {
-        let mut components = vec![Component::Nose {
-            shape: nose_shape(&r.nose.shape),
-            length_m: r.nose.length_m,
-            base_diameter_m: r.nose.diameter_m,
+/// The top stage's nose and the reference diameter of an airframe that has it.
+pub(crate) struct AirframeSource<'s> {
+    pub nose: &'s NoseSpec,
+    pub reference_diameter_m: Option<f64>,
+}
+
+/// Body tubes, transitions and fins of one stage, its positions `offset_m` aft of the nose tip.
+#[derive(Debug, Clone)]
+pub(crate) struct AirframeParts<'s> {
+    pub offset_m: f64,
+    pub body_tubes: &'s [BodyTubeSpec],
+    pub transitions: &'s [TransitionSpec],
+    pub fins: &'s [FinsSpec],
+}
+
+/// The body (nose, tubes, transitions) of an airframe in its own frame.
+fn body_components(nose: Option<&NoseSpec>, parts: &[AirframeParts]) -> Vec<Component> {
+    let mut components = Vec::new();
+    if let Some(nose) = nose {
+        components.push(Component::Nose {
+            shape: nose_shape(&nose.shape),
+            length_m: nose.length_m,
+            base_diameter_m: nose.diameter_m,
             position_m: 0.0,
-        }];
-        for b in &r.body_tubes {
+        });
+    }
+    for p in parts {
+        for b in p.body_tubes {
             components.push(Component::BodyTube {
                 length_m: b.length_m,
                 diameter_m: b.diameter_m,
-                position_m: b.position_m,
+                position_m: p.offset_m + b.position_m,
             });
         }
-        for t in &r.transitions {
+        for t in p.transitions {
             components.push(Component::Transition {
                 length_m: t.length_m,
                 fore_diameter_m: t.fore_diameter_m,
                 aft_diameter_m: t.aft_diameter_m,
-                position_m: t.position_m,
+                position_m: p.offset_m + t.position_m,
             });
         }
+    }
+    components
+}
+
+/// The aft end of an airframe's body parts, from its nose tip or forward end \[m\].
+pub(crate) fn aft_end(parts: &AirframeParts) -> f64 {
+    let tubes = parts.body_tubes.iter().map(|b| b.position_m + b.length_m);
+    let transitions = parts.transitions.iter().map(|t| t.position_m + t.length_m);
+    tubes.chain(transitions).fold(0.0, f64::max)
+}
+
+/// The aerodynamic table of an airframe: the top stage's nose (`source`, None for a spent stage alone) and its
+/// parts, with the drag given or estimated from the geometry; `field` names the airframe in errors (`rocket`,
+/// `stages[0]`) and `drag_key` its drag (`drag`, `stack_drag`).
+#[allow(clippy::too_many_arguments)]
+pub(crate) fn aero_table(
+    spec: &MissionSpec,
+    source: Option<&AirframeSource>,
+    parts: &[AirframeParts],
+    drag_spec: &DragSpec,
+    rasaero_source: Option<&RasAeroSource>,
+    nozzle_exit_diameter_m: Option<f64>,
+    field: &str,
+    drag_key: &str,
+    cache: Option<&BuildCache>,
+) -> Result<Arc<AeroTable>, MissionError> {
+    let aero_key = || {
+        format!(
+            "{:?}|{:?}|{:?}|{:?}|{:?}|{:?}|{}",
+            source.map(|s| (s.nose, s.reference_diameter_m)),
+            parts,
+            drag_spec,
+            rasaero_source,
+            nozzle_exit_diameter_m,
+            field,
+            spec.site.elevation_m
+        )
+    };
+    cached(cache.map(|c| &c.aero), aero_key, || {
+        let mut components = body_components(source.map(|s| s.nose), parts);
         let max_d = components
             .iter()
             .map(|c| match c {
@@ -468,14 +550,18 @@ fn build_vehicle(spec: &MissionSpec, cache: Option<&BuildCache>) -> Result<Vehic
                 _ => 0.0,
             })
             .fold(0.0, f64::max);
-        let ref_d = r.reference_diameter_m.unwrap_or(max_d);
+        let ref_d = source.and_then(|s| s.reference_diameter_m).unwrap_or(max_d);
         // The body profile without fins, to find the body diameter at each fin set.
         let body_only =
             Airframe::new(ref_d, components.clone()).map_err(|e| geometry_err(spec, e))?;
-        for f in &r.fins {
+        for (offset, f) in parts
+            .iter()
+            .flat_map(|p| p.fins.iter().map(|f| (p.offset_m, f)))
+        {
+            let x = offset + f.position_m;
             let body_d = f
                 .body_diameter_m
-                .unwrap_or_else(|| 2.0 * body_only.radius_at(f.position_m + 0.5 * f.root_chord_m));
+                .unwrap_or_else(|| 2.0 * body_only.radius_at(x + 0.5 * f.root_chord_m));
             components.push(Component::Fins {
                 count: f.count,
                 root_chord_m: f.root_chord_m,
@@ -485,12 +571,12 @@ fn build_vehicle(spec: &MissionSpec, cache: Option<&BuildCache>) -> Result<Vehic
                 cant_rad: f.cant_deg.to_radians(),
                 thickness_m: f.thickness_m,
                 body_diameter_m: body_d,
-                position_m: f.position_m,
+                position_m: x,
             });
         }
         let airframe = Airframe::new(ref_d, components).map_err(|e| geometry_err(spec, e))?;
         let barrowman = Barrowman::new(&airframe);
-        let rasaero = match &r.rasaero {
+        let rasaero = match rasaero_source {
             Some(src) => {
                 let text = std::fs::read_to_string(&src.file).map_err(|e| MissionError::Io {
                     file: src.file.display().to_string(),
@@ -502,24 +588,28 @@ fn build_vehicle(spec: &MissionSpec, cache: Option<&BuildCache>) -> Result<Vehic
                         &src.file.display().to_string(),
                         src.length_unit_m,
                     )
-                    .map_err(|e| model_err(spec, "rocket.drag.rasaero", e))?,
+                    .map_err(|e| model_err(spec, &format!("{field}.{drag_key}.rasaero"), e))?,
                 )
             }
             None => None,
         };
         // The estimate's skin friction, which the flight then evaluates in its own air.
         let mut friction = None;
-        let drag = match (&rasaero, &r.drag.estimate) {
+        let drag = match (&rasaero, &drag_spec.estimate) {
             (Some(_), _) => None,
             (None, None) => {
-                let off = read_cd(spec, "rocket.drag.power_off", &r.drag.power_off)?;
-                let on = match &r.drag.power_on {
-                    Some(s) => Some(read_cd(spec, "rocket.drag.power_on", s)?),
+                let off = read_cd(
+                    spec,
+                    &format!("{field}.{drag_key}.power_off"),
+                    &drag_spec.power_off,
+                )?;
+                let on = match &drag_spec.power_on {
+                    Some(s) => Some(read_cd(spec, &format!("{field}.{drag_key}.power_on"), s)?),
                     None => None,
                 };
                 Some(
                     DragTable::from_mach_cd(off, on)
-                        .map_err(|e| model_err(spec, "rocket.drag", e))?,
+                        .map_err(|e| model_err(spec, &format!("{field}.{drag_key}"), e))?,
                 )
             }
             (None, Some(est)) => {
@@ -537,9 +627,7 @@ fn build_vehicle(spec: &MissionSpec, cache: Option<&BuildCache>) -> Result<Vehic
                         FinProfileSpec::Rounded => FinProfile::Rounded,
                         FinProfileSpec::Airfoil => FinProfile::Airfoil,
                     },
-                    nozzle_exit_diameter_m: est
-                        .nozzle_exit_diameter_m
-                        .or(spec.motor.nozzle_exit_diameter_m),
+                    nozzle_exit_diameter_m: est.nozzle_exit_diameter_m.or(nozzle_exit_diameter_m),
                     altitude_m: spec.site.elevation_m,
                     launch_guides: est.launch_guides.iter().map(launch_guides).collect(),
                     ..BuildupOptions::default()
@@ -549,7 +637,7 @@ fn build_vehicle(spec: &MissionSpec, cache: Option<&BuildCache>) -> Result<Vehic
                 Some(
                     buildup
                         .table(&default_mach_grid())
-                        .map_err(|e| model_err(spec, "rocket.drag.estimate", e))?,
+                        .map_err(|e| model_err(spec, &format!("{field}.{drag_key}.estimate"), e))?,
                 )
             }
         };
@@ -572,33 +660,54 @@ fn build_vehicle(spec: &MissionSpec, cache: Option<&BuildCache>) -> Result<Vehic
         machs.dedup_by(|a, b| (*a - *b).abs() < 1e-9);
         let axial = match (&rasaero, &drag) {
             (Some(t), _) => AxialInput::RasAero(t),
-            (None, Some(d)) => AxialInput::Drag(d, r.drag.estimate.is_some()),
+            (None, Some(d)) => AxialInput::Drag(d, drag_spec.estimate.is_some()),
             (None, None) => {
                 return Err(model_err(
                     spec,
-                    "rocket.drag",
+                    &format!("{field}.{drag_key}"),
                     "no drag data; accepted: a drag coefficient, a Mach,Cd CSV file, rasaero = \"<export>\" or estimate = true",
                 ))
             }
         };
-        let normal = match (&rasaero, &r.rasaero) {
+        let normal = match (&rasaero, rasaero_source) {
             (Some(t), Some(src)) if src.normal_force => NormalInput::RasAero(t),
             _ => NormalInput::Estimated,
         };
         let table = AeroTable::build(&barrowman, axial, normal, &machs, &DEFAULT_ALPHA_DEG)
-            .map_err(|e| model_err(spec, "rocket", e))?;
+            .map_err(|e| model_err(spec, field, e))?;
         let table = match friction {
             Some(f) => table.with_friction(f),
             None => table,
         };
         Ok(Arc::new(table))
-    })?;
+    })
+}
 
-    let m = &spec.motor;
-    let motor = match &m.hybrid {
-        Some(h) => hybrid_motor(spec, h, cache)?,
-        None => solid_motor(spec, cache)?,
+fn build_vehicle(spec: &MissionSpec, cache: Option<&BuildCache>) -> Result<Vehicle, MissionError> {
+    let r = &spec.rocket;
+    let source = AirframeSource {
+        nose: &r.nose,
+        reference_diameter_m: r.reference_diameter_m,
     };
+    let parts = [AirframeParts {
+        offset_m: 0.0,
+        body_tubes: &r.body_tubes,
+        transitions: &r.transitions,
+        fins: &r.fins,
+    }];
+    let table = aero_table(
+        spec,
+        Some(&source),
+        &parts,
+        &r.drag,
+        r.rasaero.as_ref(),
+        spec.motor.nozzle_exit_diameter_m,
+        "rocket",
+        "drag",
+        cache,
+    )?;
+    let m = &spec.motor;
+    let motor = motor_curve(spec, m, "motor", cache)?;
     let mut aero = Aerodynamics::from_shared(table);
     aero.drag_scale = r.drag_scale;
     let mut v = Vehicle::new(
@@ -615,16 +724,34 @@ fn build_vehicle(spec: &MissionSpec, cache: Option<&BuildCache>) -> Result<Vehic
     Ok(v)
 }
 
-/// A mission's solid motor: its thrust-curve file with the grain model (shared between builds).
-fn solid_motor(spec: &MissionSpec, cache: Option<&BuildCache>) -> Result<MotorCurve, MissionError> {
-    let m = &spec.motor;
+/// A motor's curve: its thrust-curve file with the grain model, or its hybrid engine fired (shared between
+/// builds); `field` names it in errors (`motor`, `stages[0].motor`).
+pub(crate) fn motor_curve(
+    spec: &MissionSpec,
+    m: &MotorSpec,
+    field: &str,
+    cache: Option<&BuildCache>,
+) -> Result<MotorCurve, MissionError> {
+    match &m.hybrid {
+        Some(h) => hybrid_motor(spec, h, field, cache),
+        None => solid_motor(spec, m, field, cache),
+    }
+}
+
+/// A solid motor: its thrust-curve file with the grain model (shared between builds).
+fn solid_motor(
+    spec: &MissionSpec,
+    m: &MotorSpec,
+    field: &str,
+    cache: Option<&BuildCache>,
+) -> Result<MotorCurve, MissionError> {
     let engine = cached(
         cache.map(|c| &c.engines),
         || m.file.display().to_string(),
         || {
             read_engine_file(&m.file)
                 .map(Arc::new)
-                .map_err(|e| model_err(spec, "motor.file", e))
+                .map_err(|e| model_err(spec, &format!("{field}.file"), e))
         },
     )?;
     let grain = match &m.grain {
@@ -664,8 +791,8 @@ fn solid_motor(spec: &MissionSpec, cache: Option<&BuildCache>) -> Result<MotorCu
     };
     let propellant = match m.propellant_mass {
         PropellantMass::Value(v) => v,
-        PropellantMass::Grain => grain.propellant_mass_from_geometry().ok_or_else(|| model_err(spec, "motor.propellant_mass", "\"grain\" needs a bates grain model with a density; give a mass instead"))?,
-        PropellantMass::File => engine.propellant_mass_kg.ok_or_else(|| model_err(spec, "motor.propellant_mass", format!("the file {} gives no propellant mass; write propellant_mass = <mass> or \"grain\"", m.file.display())))?,
+        PropellantMass::Grain => grain.propellant_mass_from_geometry().ok_or_else(|| model_err(spec, &format!("{field}.propellant_mass"), "\"grain\" needs a bates grain model with a density; give a mass instead"))?,
+        PropellantMass::File => engine.propellant_mass_kg.ok_or_else(|| model_err(spec, &format!("{field}.propellant_mass"), format!("the file {} gives no propellant mass; write propellant_mass = <mass> or \"grain\"", m.file.display())))?,
     };
     let dry = DryMass {
         mass_kg: m.dry_mass_kg,
@@ -678,7 +805,10 @@ fn solid_motor(spec: &MissionSpec, cache: Option<&BuildCache>) -> Result<MotorCu
         .map(|d| std::f64::consts::PI * d * d / 4.0);
     let motor_key = || {
         let mut key = m.clone();
-        key.thrust_scale = 1.0; // applied by the vehicle, not part of the curve
+        // Applied by the vehicle, not part of the curve.
+        key.thrust_scale = 1.0;
+        key.ignition_after = None;
+        key.ignition_delay_s = 0.0;
         format!("{key:?}")
     };
     cached(cache.map(|c| &c.motors), motor_key, || {
@@ -690,7 +820,7 @@ fn solid_motor(spec: &MissionSpec, cache: Option<&BuildCache>) -> Result<MotorCu
             &grain,
             exit_area,
         )
-        .map_err(|e| model_err(spec, "motor", e))
+        .map_err(|e| model_err(spec, field, e))
     })
 }
 
@@ -698,6 +828,7 @@ fn solid_motor(spec: &MissionSpec, cache: Option<&BuildCache>) -> Result<MotorCu
 fn hybrid_motor(
     spec: &MissionSpec,
     h: &HybridSpec,
+    field: &str,
     cache: Option<&BuildCache>,
 ) -> Result<MotorCurve, MissionError> {
     let key = || format!("hybrid {:?}", h.engine);
@@ -711,14 +842,17 @@ fn hybrid_motor(
             || {
                 CombustionTable::build(&e.oxidizer, &e.fuel, DEFAULT_POINTS.0, DEFAULT_POINTS.1)
                     .map(Arc::new)
-                    .map_err(|err| model_err(spec, "motor.hybrid", err))
+                    .map_err(|err| model_err(spec, &format!("{field}.hybrid"), err))
             },
         )?;
-        let run = e
-            .engine
-            .run(&table)
-            .map_err(|err| model_err(spec, "motor.hybrid", format!("{}: {err}", h.source)))?;
+        let run = e.engine.run(&table).map_err(|err| {
+            model_err(
+                spec,
+                &format!("{field}.hybrid"),
+                format!("{}: {err}", h.source),
+            )
+        })?;
         run.motor_curve(&e.engine)
-            .map_err(|err| model_err(spec, "motor.hybrid", err))
+            .map_err(|err| model_err(spec, &format!("{field}.hybrid"), err))
     })
 }

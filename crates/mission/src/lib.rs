@@ -12,10 +12,13 @@ pub mod error;
 mod geometry;
 pub mod ork;
 pub mod parse;
+mod parse_rocket;
 pub mod paths;
 pub mod propellants;
 pub mod reader;
 pub mod spec;
+mod stages;
+mod staging;
 pub mod time;
 pub mod units;
 

@@ -2,6 +2,7 @@
 //! known, every value in range.
 
 use crate::error::MissionError;
+use crate::parse_rocket::parse_rocket;
 use crate::reader::{Bound, Table};
 use crate::spec::*;
 use crate::units::Dimension as D;
@@ -138,6 +139,7 @@ impl MissionSpec {
                 ));
             }
         }
+        let stages = crate::stages::parse_stages(&root, &motor, &rocket)?;
         let simulation = match root.opt_table("simulation")? {
             None => SimulationSpec::default(),
             Some(t) => parse_simulation(&t)?,
@@ -155,6 +157,7 @@ impl MissionSpec {
             "rocket",
             "motor",
             "parachutes",
+            "stages",
             "simulation",
             // Read by `apogee mc`; the mission itself is the nominal flight without them.
             "dispersion",
@@ -174,6 +177,7 @@ impl MissionSpec {
             rocket,
             motor,
             parachutes,
+            stages,
             simulation,
         })
     }
@@ -508,225 +512,6 @@ fn parse_rail(t: &Table) -> Result<RailSpec, MissionError> {
     })
 }
 
-fn parse_cd(t: &Table, key: &'static str) -> Result<Option<CdSource>, MissionError> {
-    match t.raw(key) {
-        None => Ok(None),
-        Some(toml::Value::Integer(i)) if *i > 0 => Ok(Some(CdSource::Constant(*i as f64))),
-        Some(toml::Value::Float(f)) if f.is_finite() && *f > 0.0 => {
-            Ok(Some(CdSource::Constant(*f)))
-        }
-        Some(toml::Value::String(s)) => Ok(Some(CdSource::File(crate::paths::resolve(
-            t.file(),
-            &t.field_path(key),
-            s,
-        )?))),
-        Some(other) => Err(t.error(
-            key,
-            other,
-            "a positive drag coefficient or the name of a Mach,Cd CSV file",
-        )),
-    }
-}
-
-fn parse_rocket(t: &Table) -> Result<RocketSpec, MissionError> {
-    let nose_t = t.table("nose")?;
-    let shape_name = nose_t
-        .opt_choice(
-            "shape",
-            &[
-                "conical",
-                "tangent_ogive",
-                "secant_ogive",
-                "von_karman",
-                "lv_haack",
-                "elliptical",
-                "parabolic",
-                "power_series",
-            ],
-        )?
-        .unwrap_or("tangent_ogive");
-    let shape = match shape_name {
-        "conical" => NoseShapeSpec::Conical,
-        "tangent_ogive" => NoseShapeSpec::TangentOgive,
-        "secant_ogive" => NoseShapeSpec::SecantOgive {
-            radius_m: nose_t.quantity("ogive_radius", D::Length, POS)?,
-        },
-        "von_karman" => NoseShapeSpec::VonKarman,
-        "lv_haack" => NoseShapeSpec::LvHaack,
-        "elliptical" => NoseShapeSpec::Elliptical,
-        "parabolic" => NoseShapeSpec::Parabolic {
-            k: nose_t.quantity_or("k", D::Dimensionless, Bound::Range(0.0, 1.0), 1.0)?,
-        },
-        _ => NoseShapeSpec::PowerSeries {
-            n: nose_t.quantity_or("n", D::Dimensionless, Bound::Range(0.0, 1.0), 0.5)?,
-        },
-    };
-    let nose = NoseSpec {
-        shape,
-        length_m: nose_t.quantity("length", D::Length, POS)?,
-        diameter_m: nose_t.quantity("diameter", D::Length, POS)?,
-    };
-    nose_t.finish(&["shape", "length", "diameter", "ogive_radius", "k", "n"])?;
-
-    let mut body_tubes = Vec::new();
-    for b in t.tables("body_tubes")? {
-        body_tubes.push(BodyTubeSpec {
-            length_m: b.quantity("length", D::Length, POS)?,
-            diameter_m: b.quantity("diameter", D::Length, POS)?,
-            position_m: b.quantity("position", D::Length, NONNEG)?,
-        });
-        b.finish(&["length", "diameter", "position"])?;
-    }
-    let mut transitions = Vec::new();
-    for b in t.tables("transitions")? {
-        transitions.push(TransitionSpec {
-            length_m: b.quantity("length", D::Length, POS)?,
-            fore_diameter_m: b.quantity("fore_diameter", D::Length, NONNEG)?,
-            aft_diameter_m: b.quantity("aft_diameter", D::Length, NONNEG)?,
-            position_m: b.quantity("position", D::Length, NONNEG)?,
-        });
-        b.finish(&["length", "fore_diameter", "aft_diameter", "position"])?;
-    }
-    let mut fins = Vec::new();
-    for f in t.tables("fins")? {
-        let root = f.quantity("root_chord", D::Length, POS)?;
-        let span = f.quantity("span", D::Length, POS)?;
-        let sweep_len = f.opt_quantity("sweep_length", D::Length, ANY)?;
-        let sweep_ang = f.opt_quantity("sweep_angle", D::Angle, Bound::Range(-80.0, 80.0))?;
-        let sweep_length_m = match (sweep_len, sweep_ang) {
-            (Some(l), None) => l,
-            (None, Some(a)) => span * a.to_radians().tan(),
-            (None, None) => return Err(f.error("sweep_length", "(missing)", "the axial distance from the root's to the tip's leading edge, or sweep_angle (leading-edge sweep in degrees)")),
-            (Some(_), Some(_)) => return Err(f.error("sweep_angle", "given with sweep_length", "either sweep_length or sweep_angle, not both")),
-        };
-        fins.push(FinsSpec {
-            count: f
-                .opt_u32("count", 1, 8)?
-                .ok_or_else(|| f.error("count", "(missing)", "a whole number from 1 to 8"))?,
-            root_chord_m: root,
-            tip_chord_m: f.quantity("tip_chord", D::Length, NONNEG)?,
-            span_m: span,
-            sweep_length_m,
-            cant_deg: f.quantity_or("cant", D::Angle, Bound::Range(-15.0, 15.0), 0.0)?,
-            thickness_m: f.quantity_or("thickness", D::Length, NONNEG, 0.003)?,
-            position_m: f.quantity("position", D::Length, NONNEG)?,
-            body_diameter_m: f.opt_quantity("body_diameter", D::Length, POS)?,
-        });
-        f.finish(&[
-            "count",
-            "root_chord",
-            "tip_chord",
-            "span",
-            "sweep_length",
-            "sweep_angle",
-            "cant",
-            "thickness",
-            "position",
-            "body_diameter",
-        ])?;
-    }
-    let mut rasaero = None;
-    let drag = match t.raw("drag") {
-        None => return Err(t.error("drag", "(missing)", "a constant drag coefficient, or a table [rocket.drag] with power_off (and optionally power_on): a coefficient or a Mach,Cd CSV file")),
-        Some(toml::Value::Table(_)) => {
-            let d = t.opt_table("drag")?.expect("checked to be a table");
-            if d.opt_bool("estimate")? == Some(true) {
-                let finish = match d.opt_choice("finish", &["polished", "smooth_paint", "regular_paint", "unfinished", "rough"])?.unwrap_or("regular_paint") {
-                    "polished" => FinishSpec::Polished,
-                    "smooth_paint" => FinishSpec::SmoothPaint,
-                    "unfinished" => FinishSpec::Unfinished,
-                    "rough" => FinishSpec::Rough,
-                    _ => FinishSpec::RegularPaint,
-                };
-                let fin_profile = match d.opt_choice("fin_profile", &["square", "rounded", "airfoil"])?.unwrap_or("square") {
-                    "rounded" => FinProfileSpec::Rounded,
-                    "airfoil" => FinProfileSpec::Airfoil,
-                    _ => FinProfileSpec::Square,
-                };
-                if d.has("power_off") || d.has("power_on") || d.has("rasaero") {
-                    return Err(d.error("estimate", "true", "either estimate = true or given drag data (power_off/power_on or rasaero), not both"));
-                }
-                let mut launch_guides = Vec::new();
-                for g in d.tables("launch_lugs")? {
-                    let outer = g.quantity("outer_diameter", D::Length, POS)?;
-                    let inner = g.opt_quantity("inner_diameter", D::Length, NONNEG)?.unwrap_or(outer);
-                    if inner > outer {
-                        return Err(g.error("inner_diameter", inner, "at most the outer diameter"));
-                    }
-                    launch_guides.push(GuideSpec::Lugs {
-                        count: g.opt_u32("count", 1, 16)?.unwrap_or(1),
-                        outer_diameter_m: outer,
-                        inner_diameter_m: inner,
-                        length_m: g.quantity("length", D::Length, POS)?,
-                    });
-                    g.finish(&["count", "outer_diameter", "inner_diameter", "length"])?;
-                }
-                if let Some(g) = d.opt_table("rail_buttons")? {
-                    launch_guides.push(GuideSpec::Buttons {
-                        count: g.opt_u32("count", 1, 16)?.unwrap_or(2),
-                        diameter_m: g.quantity("diameter", D::Length, POS)?,
-                        height_m: g.quantity("height", D::Length, POS)?,
-                    });
-                    g.finish(&["count", "diameter", "height"])?;
-                }
-                let nozzle_exit_diameter_m = d.opt_quantity("nozzle_exit_diameter", D::Length, POS)?;
-                d.finish(&["estimate", "finish", "fin_profile", "launch_lugs", "rail_buttons", "nozzle_exit_diameter"])?;
-                DragSpec { power_off: CdSource::Constant(0.5), power_on: None, estimate: Some(EstimateSpec { finish, fin_profile, launch_guides, nozzle_exit_diameter_m }) }
-            } else if let Some(name) = d.opt_string("rasaero")? {
-                let file = crate::paths::resolve(d.file(), &d.field_path("rasaero"), name)?;
-                let length_unit_m = match d.opt_choice("rasaero_length_unit", &["in", "cm", "mm", "m", "ft"])?.unwrap_or("in") {
-                    "cm" => 0.01,
-                    "mm" => 0.001,
-                    "m" => 1.0,
-                    "ft" => 0.3048,
-                    _ => 0.0254,
-                };
-                if d.has("power_off") || d.has("power_on") {
-                    return Err(d.error("rasaero", format!("\"{name}\""), "either a RASAero II export or power_off/power_on curves, not both"));
-                }
-                let normal_force = d.opt_bool("rasaero_normal_force")?.unwrap_or(true);
-                d.finish(&["rasaero", "rasaero_length_unit", "rasaero_normal_force"])?;
-                rasaero = Some(RasAeroSource { file: file.clone(), length_unit_m, normal_force });
-                DragSpec { power_off: CdSource::File(file), power_on: None, estimate: None }
-            } else {
-                let power_off = parse_cd(&d, "power_off")?.ok_or_else(|| d.error("power_off", "(missing)", "a drag coefficient or a Mach,Cd CSV file, or rasaero = \"<RASAero II aero export>\""))?;
-                let power_on = parse_cd(&d, "power_on")?;
-                d.finish(&["power_off", "power_on", "rasaero", "rasaero_length_unit", "rasaero_normal_force", "estimate", "finish", "fin_profile"])?;
-                DragSpec { power_off, power_on, estimate: None }
-            }
-        }
-        Some(_) => DragSpec { power_off: parse_cd(t, "drag")?.expect("present"), power_on: None, estimate: None },
-    };
-    let r = RocketSpec {
-        mass_kg: t.quantity("mass", D::Mass, POS)?,
-        center_of_mass_m: t.quantity("center_of_mass", D::Length, NONNEG)?,
-        inertia_axial_kgm2: t.quantity("inertia_axial", D::Inertia, POS)?,
-        inertia_transverse_kgm2: t.quantity("inertia_transverse", D::Inertia, POS)?,
-        reference_diameter_m: t.opt_quantity("reference_diameter", D::Length, POS)?,
-        nose,
-        body_tubes,
-        transitions,
-        fins,
-        drag,
-        rasaero,
-        drag_scale: t.quantity_or("drag_scale", D::Dimensionless, POS, 1.0)?,
-    };
-    t.finish(&[
-        "drag_scale",
-        "mass",
-        "center_of_mass",
-        "inertia_axial",
-        "inertia_transverse",
-        "reference_diameter",
-        "nose",
-        "body_tubes",
-        "transitions",
-        "fins",
-        "drag",
-    ])?;
-    Ok(r)
-}
-
 /// `[motor]` with `hybrid = "engine.toml"` or a `[motor.hybrid]` table: the engine carries its own dry
 /// mass, propellant and nozzle; the mission gives the position of its nozzle exit.
 fn parse_hybrid_motor(t: &Table) -> Result<MotorSpec, MissionError> {
@@ -752,6 +537,7 @@ fn parse_hybrid_motor(t: &Table) -> Result<MotorSpec, MissionError> {
         None => unreachable!("called only when motor.hybrid is present"),
     };
     let dry = engine.engine.dry.clone();
+    let (ignition_after, ignition_delay_s) = parse_ignition(t)?;
     let m = MotorSpec {
         file: std::path::PathBuf::from(&source),
         position_m: t.quantity("position", D::Length, POS)?,
@@ -768,12 +554,30 @@ fn parse_hybrid_motor(t: &Table) -> Result<MotorSpec, MissionError> {
         },
         thrust_scale: t.quantity_or("thrust_scale", D::Dimensionless, POS, 1.0)?,
         hybrid: Some(HybridSpec { source, engine }),
+        ignition_after,
+        ignition_delay_s,
     };
-    t.finish(&["hybrid", "position", "thrust_scale"])?;
+    t.finish(&["hybrid", "position", "thrust_scale", "ignition"])?;
     Ok(m)
 }
 
-fn parse_motor(t: &Table) -> Result<MotorSpec, MissionError> {
+/// `ignition = { after = "<event>", delay = <time> }`, the air-start of a motor above a stage.
+fn parse_ignition(t: &Table) -> Result<(Option<String>, f64), MissionError> {
+    const ACCEPTED: &str = "{ after = \"<stage>_separation\", delay = <time> }: the separation of the stage below, and the delay from it to this motor's ignition";
+    match t.raw("ignition") {
+        None => Ok((None, 0.0)),
+        Some(toml::Value::Table(_)) => {
+            let it = t.opt_table("ignition")?.expect("checked to be a table");
+            let after = it.string("after", ACCEPTED)?.to_string();
+            let delay = it.quantity_or("delay", D::Time, NONNEG, 0.0)?;
+            it.finish(&["after", "delay"])?;
+            Ok((Some(after), delay))
+        }
+        Some(other) => Err(t.error("ignition", other, ACCEPTED)),
+    }
+}
+
+pub(crate) fn parse_motor(t: &Table) -> Result<MotorSpec, MissionError> {
     if t.has("hybrid") {
         return parse_hybrid_motor(t);
     }
@@ -855,6 +659,7 @@ fn parse_motor(t: &Table) -> Result<MotorSpec, MissionError> {
             spec
         }
     };
+    let (ignition_after, ignition_delay_s) = parse_ignition(t)?;
     let m = MotorSpec {
         file,
         position_m: t.quantity("position", D::Length, POS)?,
@@ -867,8 +672,11 @@ fn parse_motor(t: &Table) -> Result<MotorSpec, MissionError> {
         grain,
         thrust_scale: t.quantity_or("thrust_scale", D::Dimensionless, POS, 1.0)?,
         hybrid: None,
+        ignition_after,
+        ignition_delay_s,
     };
     t.finish(&[
+        "ignition",
         "hybrid",
         "thrust_scale",
         "file",
@@ -884,7 +692,7 @@ fn parse_motor(t: &Table) -> Result<MotorSpec, MissionError> {
     Ok(m)
 }
 
-fn parse_parachute(t: &Table) -> Result<ParachuteSpec, MissionError> {
+pub(crate) fn parse_parachute(t: &Table) -> Result<ParachuteSpec, MissionError> {
     let name = t
         .string("name", "a name such as \"drogue\" or \"main\"")?
         .to_string();

@@ -17,7 +17,41 @@ pub struct MissionSpec {
     pub rocket: RocketSpec,
     pub motor: MotorSpec,
     pub parachutes: Vec<ParachuteSpec>,
+    /// The stages below `[rocket]`, from the one just below it to the bottom one (`[[stages]]`).
+    pub stages: Vec<StageSpec>,
     pub simulation: SimulationSpec,
+}
+
+/// When a stage separates from the vehicle above it.
+#[derive(Debug, Clone, Serialize, PartialEq)]
+pub enum SeparationSpec {
+    /// A delay after the stage's own burnout.
+    AfterBurnout { delay_s: f64 },
+    /// At a flight time (from ignition on the pad).
+    Time { time_s: f64 },
+    /// Never: the stack flies as one body.
+    Never,
+}
+
+/// A stage below the top one: its structure (positions from its forward end), motor, separation, drag alone,
+/// the stack's drag while it is the bottom stage, and its own recovery.
+#[derive(Debug, Clone, Serialize, PartialEq)]
+pub struct StageSpec {
+    pub name: String,
+    pub mass_kg: f64,
+    pub center_of_mass_m: f64,
+    pub inertia_axial_kgm2: f64,
+    pub inertia_transverse_kgm2: f64,
+    pub body_tubes: Vec<BodyTubeSpec>,
+    pub transitions: Vec<TransitionSpec>,
+    pub fins: Vec<FinsSpec>,
+    pub motor: MotorSpec,
+    pub separation: SeparationSpec,
+    /// The spent stage's own drag.
+    pub drag: DragSpec,
+    /// The stack's drag while this stage is its bottom one (None: estimated, when `[rocket.drag]` is).
+    pub stack_drag: Option<DragSpec>,
+    pub parachutes: Vec<ParachuteSpec>,
 }
 
 #[derive(Debug, Clone, Serialize, PartialEq)]
@@ -306,6 +340,11 @@ pub struct MotorSpec {
     pub thrust_scale: f64,
     /// A hybrid engine simulated before the flight (`motor.hybrid`), in place of a thrust curve.
     pub hybrid: Option<HybridSpec>,
+    /// `ignition = { after = "<stage>_separation", delay = <time> }`: the event named (the separation of the
+    /// stage below; checked with the stages) and the delay from it to this motor's ignition. A motor with no
+    /// stage below it lights on the pad.
+    pub ignition_after: Option<String>,
+    pub ignition_delay_s: f64,
 }
 
 /// A mission's hybrid engine: where it was read from and the engine itself.

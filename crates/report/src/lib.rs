@@ -10,7 +10,7 @@ pub mod plot;
 pub mod png;
 pub mod sweep_plots;
 
-use apogee_flight::Flight;
+use apogee_flight::{EventRecord, Flight, Sample};
 use std::path::{Path, PathBuf};
 use thiserror::Error;
 
@@ -159,18 +159,30 @@ fn trajectory_row(s: &apogee_flight::Sample) -> Vec<String> {
     row
 }
 
-/// Write the trajectory. Empty cells mean "not defined in this phase" (attitude during the point-mass descent).
+/// Write the trajectory (atomically). Empty cells mean "not defined in this phase" (attitude during the
+/// point-mass descent).
 pub fn write_trajectory_csv(flight: &Flight, path: &Path) -> Result<(), ReportError> {
-    let mut w = csv::Writer::from_path(path).map_err(csv_err(path))?;
-    w.write_record(TRAJECTORY_HEADER).map_err(csv_err(path))?;
-    for s in &flight.trajectory {
-        w.write_record(trajectory_row(s)).map_err(csv_err(path))?;
-    }
-    w.flush().map_err(io(path))
+    write_samples_csv(&flight.trajectory, path)
 }
 
+/// Write one body's trajectory rows (atomically).
+pub fn write_samples_csv(samples: &[Sample], path: &Path) -> Result<(), ReportError> {
+    let mut w = csv::Writer::from_writer(Vec::new());
+    w.write_record(TRAJECTORY_HEADER).map_err(csv_err(path))?;
+    for s in samples {
+        w.write_record(trajectory_row(s)).map_err(csv_err(path))?;
+    }
+    finish_csv(w, path)
+}
+
+/// Write the main body's events (atomically).
 pub fn write_events_csv(flight: &Flight, path: &Path) -> Result<(), ReportError> {
-    let mut w = csv::Writer::from_path(path).map_err(csv_err(path))?;
+    write_event_records_csv(&flight.events, path)
+}
+
+/// Write one body's events (atomically).
+pub fn write_event_records_csv(events: &[EventRecord], path: &Path) -> Result<(), ReportError> {
+    let mut w = csv::Writer::from_writer(Vec::new());
     w.write_record([
         "event",
         "time_s",
@@ -183,7 +195,7 @@ pub fn write_events_csv(flight: &Flight, path: &Path) -> Result<(), ReportError>
         "mach",
     ])
     .map_err(csv_err(path))?;
-    for e in &flight.events {
+    for e in events {
         w.write_record([
             e.name.clone(),
             num(e.time_s),
@@ -197,7 +209,16 @@ pub fn write_events_csv(flight: &Flight, path: &Path) -> Result<(), ReportError>
         ])
         .map_err(csv_err(path))?;
     }
-    w.flush().map_err(io(path))
+    finish_csv(w, path)
+}
+
+/// The bytes a CSV writer holds, written to `path` atomically.
+fn finish_csv(w: csv::Writer<Vec<u8>>, path: &Path) -> Result<(), ReportError> {
+    let bytes = w.into_inner().map_err(|e| ReportError::Io {
+        path: path.display().to_string(),
+        message: e.to_string(),
+    })?;
+    write_atomically(path, &bytes)
 }
 
 pub fn write_summary_json(flight: &Flight, path: &Path) -> Result<(), ReportError> {
@@ -224,7 +245,16 @@ pub fn write_flight(flight: &Flight, dir: &Path) -> Result<Vec<PathBuf>, ReportE
     write_summary_json(flight, &files[0])?;
     write_trajectory_csv(flight, &files[1])?;
     write_events_csv(flight, &files[2])?;
-    Ok(files.to_vec())
+    let mut files = files.to_vec();
+    // Each spent stage's own files, from its separation to its landing.
+    for body in &flight.bodies {
+        let trajectory = dir.join(format!("trajectory-{}.csv", body.name));
+        let events = dir.join(format!("events-{}.csv", body.name));
+        write_samples_csv(&body.trajectory, &trajectory)?;
+        write_event_records_csv(&body.events, &events)?;
+        files.extend([trajectory, events]);
+    }
+    Ok(files)
 }
 
 #[cfg(test)]

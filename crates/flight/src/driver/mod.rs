@@ -5,12 +5,17 @@ use crate::body::{Body, FlightPhase};
 use crate::error::FlightError;
 use crate::phase;
 
-/// Flies every body to the ground and returns them, in the order given, with what each recorded.
+/// Flies every body to the ground and returns them with what each recorded: those given, in their order, then
+/// the bodies they released (spent stages) in the order they were released.
 pub(crate) fn fly(mut bodies: Vec<Body<'_>>) -> Result<Vec<Body<'_>>, FlightError> {
-    for body in &mut bodies {
-        while !matches!(body.phase, FlightPhase::Landed) {
-            phase::run(body)?;
+    let mut i = 0;
+    while i < bodies.len() {
+        while !matches!(bodies[i].phase, FlightPhase::Landed) {
+            phase::run(&mut bodies[i])?;
+            let released = std::mem::take(&mut bodies[i].released);
+            bodies.extend(released);
         }
+        i += 1;
     }
     Ok(bodies)
 }

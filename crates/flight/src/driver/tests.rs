@@ -134,6 +134,7 @@ fn rocket_on(elevation_deg: f64, drogue: Trigger, thrust_n: f64, burn_s: f64) ->
             max_time_s: 600.0,
             earth_rotation: true,
         },
+        stages: Vec::new(),
         perturbation: Default::default(),
     }
 }

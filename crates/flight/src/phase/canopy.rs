@@ -23,40 +23,43 @@ pub(crate) fn run(
     mut y: [f64; DESCENT_STATES],
 ) -> Result<FlightPhase, FlightError> {
     let m = body.m;
-    let mut descent = Descent::new(m);
-    let burn_time = body.burn_time();
+    let mut descent = Descent::of(m, body.vehicle);
+    let parachutes = body.parachutes;
     body.h_next = 0.0;
     body.rec.grid = OutputGrid::after(t, 1.0 / m.options.descent_output_rate_hz);
     loop {
+        if body.separation_due(t) {
+            // A stage still attached after apogee: it separates in place (both bodies are point masses here).
+            record_row(body, &descent, t, &y);
+            let (r, v) = position_velocity(&y);
+            body.separate(t, r, v, None);
+            descent.set_vehicle(body.vehicle);
+        }
+        let burn_time = body.burn_time();
         let (r, v) = position_velocity(&y);
         // A motor still burning under canopy burns out here.
         body.burn_out_if_due(t, &r, &v);
-        body.chutes.open_due(
-            &m.parachutes,
-            &mut body.rec,
-            &mut descent.chute_cds,
-            t,
-            &r,
-            &v,
-        );
-        body.chutes.resolve_after(&m.parachutes, &body.rec);
         body.chutes
-            .record_due_triggers(&m.parachutes, &mut body.rec, t, &r, &v);
+            .open_due(parachutes, &mut body.rec, &mut descent.chute_cds, t, &r, &v);
+        body.chutes.resolve_after(parachutes, &body.rec);
+        body.chutes
+            .record_due_triggers(parachutes, &mut body.rec, t, &r, &v);
         if t >= m.options.max_time_s - 1e-12 {
             return Err(FlightError::MaxTime {
                 max_time_s: m.options.max_time_s,
                 altitude_agl_m: body.height_agl(&r),
             });
         }
-        let mut t_end = body
-            .chutes
-            .next_opening(&m.parachutes, m.options.max_time_s);
+        let mut t_end = body.chutes.next_opening(parachutes, m.options.max_time_s);
         t_end = body.chutes.next_trigger(t_end);
         if !body.burnout_done {
             // Segments end at burnout and at the thrust curve's kinks, as in free flight.
             t_end = t_end.min(burn_time).min(body.next_thrust_break(t));
         }
-        let armed = body.chutes.armed_by_altitude(&m.parachutes);
+        if let Some(ts) = body.next_separation() {
+            t_end = t_end.min(ts.max(t));
+        }
+        let armed = body.chutes.armed_by_altitude(parachutes);
         let mut directions = vec![Direction::Falling; ALTITUDE_TRIGGERS];
         directions.extend(armed.iter().map(|_| Direction::Falling));
         let elevation = m.site.elevation_m;
@@ -100,14 +103,12 @@ pub(crate) fn run(
                 break;
             }
             Some(APOGEE) => {
-                body.chutes
-                    .on_apogee(&m.parachutes, &mut body.rec, t, &r, &v);
+                body.chutes.on_apogee(parachutes, &mut body.rec, t, &r, &v);
                 body.apogee_reached = true;
             }
             Some(k) => {
                 let (i, _) = armed[k - ALTITUDE_TRIGGERS];
-                body.chutes
-                    .trigger(&m.parachutes, i, &mut body.rec, t, &r, &v);
+                body.chutes.trigger(parachutes, i, &mut body.rec, t, &r, &v);
             }
             None => {}
         }

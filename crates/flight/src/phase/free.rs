@@ -24,16 +24,26 @@ pub(crate) fn run(
     t_rail_exit: f64,
 ) -> Result<FlightPhase, FlightError> {
     let m = body.m;
-    let ascent = Ascent::new(m);
-    let burn_time = body.burn_time();
+    let mut ascent = Ascent::of(m, body.vehicle);
     let next = loop {
+        if body.separation_due(t) {
+            // The stack's last row, then the body flies on as the vehicle above the stage.
+            record_row(body, &ascent, t, &y, false);
+            let (r, v) = position_velocity(&y);
+            let attitude = ([y[6], y[7], y[8], y[9]], [y[10], y[11], y[12]]);
+            let (ru, vu) = body.separate(t, r, v, Some(attitude));
+            y[..6].copy_from_slice(&[ru.x, ru.y, ru.z, vu.x, vu.y, vu.z]);
+            ascent = Ascent::of(m, body.vehicle);
+        }
+        let burn_time = body.burn_time();
+        let parachutes = body.parachutes;
         let (r, v) = position_velocity(&y);
         if body.burn_out_if_due(t, &r, &v) {
-            body.chutes.resolve_after(&m.parachutes, &body.rec);
+            body.chutes.resolve_after(parachutes, &body.rec);
         }
         body.chutes
-            .record_due_triggers(&m.parachutes, &mut body.rec, t, &r, &v);
-        if body.chutes.opening_due(&m.parachutes, t) {
+            .record_due_triggers(parachutes, &mut body.rec, t, &r, &v);
+        if body.chutes.opening_due(parachutes, t) {
             break FlightPhase::Canopy {
                 t,
                 y: [y[0], y[1], y[2], y[3], y[4], y[5]],
@@ -43,7 +53,7 @@ pub(crate) fn run(
         if !body.burnout_done {
             t_end = t_end.min(burn_time);
         }
-        t_end = body.chutes.next_opening(&m.parachutes, t_end);
+        t_end = body.chutes.next_opening(parachutes, t_end);
         t_end = body.chutes.next_trigger(t_end);
         if t >= m.options.max_time_s {
             return Err(FlightError::MaxTime {
@@ -93,10 +103,9 @@ pub(crate) fn run(
         let (r, v) = position_velocity(&y);
         match out.event {
             Some(APOGEE) => {
-                body.chutes
-                    .on_apogee(&m.parachutes, &mut body.rec, t, &r, &v);
+                body.chutes.on_apogee(parachutes, &mut body.rec, t, &r, &v);
                 body.apogee_reached = true;
-                body.chutes.resolve_after(&m.parachutes, &body.rec);
+                body.chutes.resolve_after(parachutes, &body.rec);
                 break FlightPhase::Canopy {
                     t,
                     y: [y[0], y[1], y[2], y[3], y[4], y[5]],

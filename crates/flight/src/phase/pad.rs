@@ -8,10 +8,11 @@ use crate::error::FlightError;
 
 /// Records ignition and the first output row, and finds liftoff.
 pub(crate) fn run(body: &mut Body) -> Result<FlightPhase, FlightError> {
-    let guide = Guide::new(body.m);
+    let guide = Guide::new(body.m, body.vehicle);
     let burn_time = body.burn_time();
+    body.ignition_done = true;
     body.rec.event(
-        "ignition",
+        &body.vehicle.motor_event("ignition"),
         0.0,
         &guide.cg_position(0.0, 0.0),
         &Vector3::zeros(),

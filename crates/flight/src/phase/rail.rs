@@ -9,7 +9,7 @@ use super::integration_error;
 use crate::body::{Body, FlightPhase};
 use crate::dynamics::{Ascent, Diagnostics, ASCENT_STATES};
 use crate::error::FlightError;
-use crate::mission::Mission;
+use crate::mission::{Mission, Vehicle};
 use crate::segment::{advance, Equations};
 use crate::trajectory::{Phase, Sample};
 
@@ -19,7 +19,7 @@ const FOOT: usize = 1;
 
 /// The rail's geometry and the rocket on it.
 pub(crate) struct Guide<'a> {
-    m: &'a Mission,
+    vehicle: &'a Vehicle,
     ascent: Ascent<'a>,
     /// The rail's direction in world axes.
     u: Vector3<f64>,
@@ -33,11 +33,11 @@ pub(crate) struct Guide<'a> {
 }
 
 impl<'a> Guide<'a> {
-    pub(crate) fn new(m: &'a Mission) -> Self {
-        let x_nozzle = m.vehicle.motor_position_m;
+    pub(crate) fn new(m: &'a Mission, vehicle: &'a Vehicle) -> Self {
+        let x_nozzle = vehicle.motor_position_m;
         Guide {
-            m,
-            ascent: Ascent::new(m),
+            vehicle,
+            ascent: Ascent::of(m, vehicle),
             u: m.earth.world_from_pad_enu(&rail_direction_enu(m)),
             x_nozzle,
             q_rail: rail_attitude(m),
@@ -48,7 +48,7 @@ impl<'a> Guide<'a> {
 
     /// Position of the centre of mass for rail travel s (the nozzle exit starts at the foot of the rail).
     pub(crate) fn cg_position(&self, t: f64, s: f64) -> Vector3<f64> {
-        self.u * (s + self.x_nozzle - self.m.vehicle.mass_state(t).cg_m)
+        self.u * (s + self.x_nozzle - self.vehicle.mass_state(t).cg_m)
     }
 
     /// Velocity for the rate of travel sd.
@@ -123,7 +123,8 @@ impl<'a> Guide<'a> {
 /// Slides the body along the rail from liftoff until the aft button leaves it.
 pub(crate) fn run(body: &mut Body, t_liftoff: f64) -> Result<FlightPhase, FlightError> {
     let m = body.m;
-    let guide = Guide::new(m);
+    let guide = Guide::new(m, body.vehicle);
+    let parachutes = body.parachutes;
     let burn_time = body.burn_time();
     let mut t = t_liftoff;
     let mut y = [0.0f64, 0.0];
@@ -141,6 +142,12 @@ pub(crate) fn run(body: &mut Body, t_liftoff: f64) -> Result<FlightPhase, Flight
         body.rec.event("rail_exit", t, &r, &Vector3::zeros());
     }
     while let Some(&(name, s_target)) = pending.first() {
+        if body.separation_due(t) {
+            return Err(FlightError::SeparationOnRail {
+                stage: body.stages[0].name.clone(),
+                t,
+            });
+        }
         if y[0] >= s_target {
             body.rec
                 .event(name, t, &guide.cg_position(t, y[0]), &guide.velocity(y[1]));
@@ -217,11 +224,11 @@ pub(crate) fn run(body: &mut Body, t_liftoff: f64) -> Result<FlightPhase, Flight
             }
         }
         // A trigger delayed from liftoff (or from an event on the rail) may come due on the rail.
-        body.chutes.resolve_after(&m.parachutes, &body.rec);
+        body.chutes.resolve_after(parachutes, &body.rec);
         body.chutes
-            .record_due_triggers(&m.parachutes, &mut body.rec, t, &r, &v);
+            .record_due_triggers(parachutes, &mut body.rec, t, &r, &v);
     }
-    body.chutes.resolve_after(&m.parachutes, &body.rec);
+    body.chutes.resolve_after(parachutes, &body.rec);
     Ok(FlightPhase::Free {
         t,
         y: guide.full_state(t, y[0], y[1]),

@@ -1,0 +1,214 @@
+//! Parsing `[[stages]]`: the stages below `[rocket]`, from the one just below it to the bottom one, and the
+//! checks across them (names, separations, the air-start of each motor above a stage).
+
+use crate::error::MissionError;
+use crate::parse::{parse_motor, parse_parachute};
+use crate::parse_rocket::{parse_drag, parse_parts, Parts};
+use crate::reader::{Bound, Table};
+use crate::spec::*;
+use crate::units::Dimension as D;
+
+const POS: Bound = Bound::Positive;
+const NONNEG: Bound = Bound::NonNegative;
+
+/// Events a flight records for its own reasons; a stage named like one would make its events ambiguous.
+const RESERVED: &[&str] = &[
+    "main",
+    "ignition",
+    "liftoff",
+    "rail_exit",
+    "burnout",
+    "apogee",
+    "landing",
+    "separation",
+];
+
+/// The `[[stages]]` of the mission, checked against the top stage's motor and airframe.
+pub(crate) fn parse_stages(
+    root: &Table,
+    top_motor: &MotorSpec,
+    rocket: &RocketSpec,
+) -> Result<Vec<StageSpec>, MissionError> {
+    let tables = root.tables("stages")?;
+    let mut stages: Vec<StageSpec> = Vec::with_capacity(tables.len());
+    for t in &tables {
+        let stage = parse_stage(t, rocket)?;
+        if let Some(i) = stages.iter().position(|s| s.name == stage.name) {
+            return Err(t.error(
+                "name",
+                format!("\"{}\"", stage.name),
+                format!("a name not used by another stage (stages[{i}] has it)"),
+            ));
+        }
+        stages.push(stage);
+    }
+    // Each motor above a stage lights after that stage's separation; the bottom motor lights on the pad.
+    let motor_field = |i: usize| -> String {
+        if i == 0 {
+            "motor.ignition.after".to_string()
+        } else {
+            format!("stages[{}].motor.ignition.after", i - 1)
+        }
+    };
+    let motors: Vec<&MotorSpec> = std::iter::once(top_motor)
+        .chain(stages.iter().map(|s| &s.motor))
+        .collect();
+    for (i, motor) in motors.iter().enumerate() {
+        let below = stages.get(i);
+        match (&motor.ignition_after, below) {
+            (Some(after), None) => {
+                return Err(root.error(
+                    &motor_field(i),
+                    format!("\"{after}\""),
+                    "no ignition event: the bottom stage's motor lights on the pad (only a motor above a stage is air-started, after that stage's separation)",
+                ))
+            }
+            (Some(after), Some(stage)) if *after != format!("{}_separation", stage.name) => {
+                return Err(root.error(
+                    &motor_field(i),
+                    format!("\"{after}\""),
+                    format!(
+                        "\"{}_separation\": a motor above a stage lights after that stage's separation",
+                        stage.name
+                    ),
+                ))
+            }
+            _ => {}
+        }
+    }
+    Ok(stages)
+}
+
+fn parse_stage(t: &Table, rocket: &RocketSpec) -> Result<StageSpec, MissionError> {
+    let name = t.string("name", "a name such as \"booster\"")?.to_string();
+    let valid = !name.is_empty()
+        && name
+            .chars()
+            .all(|c| c.is_ascii_alphanumeric() || c == '_' || c == '-');
+    if !valid || RESERVED.contains(&name.as_str()) {
+        return Err(t.error(
+            "name",
+            format!("\"{name}\""),
+            format!(
+                "a name of letters, digits, '_' and '-', other than {}",
+                RESERVED.join(", ")
+            ),
+        ));
+    }
+    let Parts {
+        body_tubes,
+        transitions,
+        fins,
+    } = parse_parts(t)?;
+    if body_tubes.is_empty() && transitions.is_empty() {
+        return Err(t.error(
+            "body_tubes",
+            "(missing)",
+            "at least one body tube or transition: the stage's airframe, positions from its forward end",
+        ));
+    }
+    let motor = parse_motor(&t.table("motor")?)?;
+    let separation = match t.raw("separation") {
+        None => SeparationSpec::AfterBurnout { delay_s: 0.0 },
+        Some(toml::Value::String(s)) if s == "never" => SeparationSpec::Never,
+        Some(toml::Value::Table(_)) => {
+            let st = t.opt_table("separation")?.expect("checked to be a table");
+            let spec = if st.has("time") {
+                SeparationSpec::Time {
+                    time_s: st.quantity("time", D::Time, POS)?,
+                }
+            } else {
+                match st.opt_string("after")? {
+                    Some("burnout") => SeparationSpec::AfterBurnout {
+                        delay_s: st.quantity_or("delay", D::Time, NONNEG, 0.0)?,
+                    },
+                    Some(other) => {
+                        return Err(st.error(
+                            "after",
+                            format!("\"{other}\""),
+                            "\"burnout\" (the stage's own burnout), with delay = <time>",
+                        ))
+                    }
+                    None => return Err(st.error("after", "(missing)", SEPARATION)),
+                }
+            };
+            st.finish(&["after", "delay", "time"])?;
+            spec
+        }
+        Some(other) => return Err(t.error("separation", other, SEPARATION)),
+    };
+    let (drag, rasaero) = parse_drag(t, "drag")?;
+    if rasaero.is_some() {
+        return Err(t.error(
+            "drag.rasaero",
+            "a RASAero II export",
+            "a drag coefficient, a Mach,Cd CSV file or estimate = true (a spent stage flies as a point mass with its own drag)",
+        ));
+    }
+    let stack_drag = if t.has("stack_drag") {
+        let (d, ras) = parse_drag(t, "stack_drag")?;
+        if ras.is_some() {
+            return Err(t.error(
+                "stack_drag.rasaero",
+                "a RASAero II export",
+                "a drag coefficient, a Mach,Cd CSV file or estimate = true",
+            ));
+        }
+        Some(d)
+    } else if rocket.drag.estimate.is_some() {
+        None
+    } else {
+        return Err(t.error(
+            "stack_drag",
+            "(missing)",
+            "the drag of the stack while this stage is its bottom one (a coefficient, a Mach,Cd CSV file or a table); it can be left out when [rocket.drag] has estimate = true, and is then estimated from the stack's geometry",
+        ));
+    };
+    let parachutes = t
+        .tables("parachutes")?
+        .iter()
+        .map(parse_parachute)
+        .collect::<Result<Vec<_>, _>>()?;
+    for (i, p) in parachutes.iter().enumerate() {
+        if parachutes[..i].iter().any(|q| q.name == p.name) {
+            return Err(t.error(
+                &format!("parachutes[{i}].name"),
+                format!("\"{}\"", p.name),
+                "a name not used by another of the stage's parachutes",
+            ));
+        }
+    }
+    let stage = StageSpec {
+        name,
+        mass_kg: t.quantity("mass", D::Mass, POS)?,
+        center_of_mass_m: t.quantity("center_of_mass", D::Length, NONNEG)?,
+        inertia_axial_kgm2: t.quantity("inertia_axial", D::Inertia, POS)?,
+        inertia_transverse_kgm2: t.quantity("inertia_transverse", D::Inertia, POS)?,
+        body_tubes,
+        transitions,
+        fins,
+        motor,
+        separation,
+        drag,
+        stack_drag,
+        parachutes,
+    };
+    t.finish(&[
+        "name",
+        "mass",
+        "center_of_mass",
+        "inertia_axial",
+        "inertia_transverse",
+        "body_tubes",
+        "transitions",
+        "fins",
+        "motor",
+        "separation",
+        "drag",
+        "stack_drag",
+        "parachutes",
+    ])?;
+    Ok(stage)
+}
+
+const SEPARATION: &str = "{ after = \"burnout\", delay = <time> } (the default, with no delay), { time = <flight time> }, or \"never\"";

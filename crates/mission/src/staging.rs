@@ -1,0 +1,185 @@
+//! Building a rocket of several stages: the stack at each step of its staging, and what each separation leaves.
+//!
+//! The stages are given top-down (`[rocket]`, then `[[stages]]` from the one just below it to the bottom one);
+//! each stage's positions start at its forward end, which sits at the aft end of the airframe above it. The
+//! configuration with k stages attached flies the bottom stage's motor; everything above rides on it as an
+//! unlit part (structure plus full motor), so the stack's mass is exactly the sum of what its separation leaves.
+//! Its aerodynamics are those of its whole geometry (the nose to the bottom stage's aft end), estimated when
+//! `[rocket.drag]` is estimated or from the stage's `stack_drag`.
+
+use crate::build::{
+    aero_table, aft_end, build_parachutes, model_err, motor_curve, AirframeParts, AirframeSource,
+    BuildCache,
+};
+use crate::error::MissionError;
+use crate::spec::{MissionSpec, SeparationSpec, StageSpec};
+use apogee_flight::mass::MassPart;
+use apogee_flight::{Aerodynamics, Stage, Vehicle};
+
+/// The stack on the pad, and the stages in the order they separate (the bottom stage first), from the top
+/// stage's vehicle.
+pub(crate) fn build_stages(
+    spec: &MissionSpec,
+    top: Vehicle,
+    cache: Option<&BuildCache>,
+) -> Result<(Vehicle, Vec<Stage>), MissionError> {
+    let r = &spec.rocket;
+    let rocket_parts = AirframeParts {
+        offset_m: 0.0,
+        body_tubes: &r.body_tubes,
+        transitions: &r.transitions,
+        fins: &r.fins,
+    };
+    // Each stage's forward end aft of the nose tip.
+    let mut offsets = Vec::with_capacity(spec.stages.len());
+    let mut end = r.nose.length_m.max(aft_end(&rocket_parts));
+    for st in &spec.stages {
+        offsets.push(end);
+        end += aft_end(&own_parts(st, 0.0));
+    }
+
+    // configs[k]: the vehicle with the first k stages below the rocket attached; configs[0] is the rocket.
+    let mut configs = vec![top];
+    let mut spent = Vec::with_capacity(spec.stages.len());
+    for (i, st) in spec.stages.iter().enumerate() {
+        let field = format!("stages[{i}]");
+        let motor = motor_curve(spec, &st.motor, &format!("{field}.motor"), cache)?;
+        let structure = MassPart {
+            mass_kg: st.mass_kg,
+            cg_m: st.center_of_mass_m,
+            inertia_axial_kgm2: st.inertia_axial_kgm2,
+            inertia_transverse_kgm2: st.inertia_transverse_kgm2,
+        };
+        let vehicle_err = |e| model_err(spec, &format!("{field}.motor"), e);
+
+        // The stack down to this stage.
+        let mut parts = vec![rocket_parts.clone()];
+        parts.extend(
+            spec.stages[..=i]
+                .iter()
+                .zip(&offsets)
+                .map(|(s, &o)| own_parts(s, o)),
+        );
+        let source = AirframeSource {
+            nose: &r.nose,
+            reference_diameter_m: r.reference_diameter_m,
+        };
+        let (drag, drag_field, drag_key) = match &st.stack_drag {
+            Some(d) => (d, field.clone(), "stack_drag"),
+            None => (&r.drag, "rocket".to_string(), "drag"),
+        };
+        let table = aero_table(
+            spec,
+            Some(&source),
+            &parts,
+            drag,
+            None,
+            st.motor.nozzle_exit_diameter_m,
+            &drag_field,
+            drag_key,
+            cache,
+        )?;
+        let dry = MassPart::combine(&[configs[i].unlit_part(), structure.shifted(offsets[i])]);
+        let mut aero = Aerodynamics::from_shared(table);
+        aero.drag_scale = r.drag_scale;
+        let mut stack = Vehicle::new(
+            dry.mass_kg,
+            dry.cg_m,
+            dry.inertia_axial_kgm2,
+            dry.inertia_transverse_kgm2,
+            motor.clone(),
+            offsets[i] + st.motor.position_m,
+            aero,
+        )
+        .map_err(vehicle_err)?;
+        stack.thrust_scale = st.motor.thrust_scale;
+        stack.motor_stage = Some(st.name.clone());
+
+        // The stage alone, in its own frame.
+        let table = aero_table(
+            spec,
+            None,
+            &[own_parts(st, 0.0)],
+            &st.drag,
+            None,
+            st.motor.nozzle_exit_diameter_m,
+            &field,
+            "drag",
+            cache,
+        )?;
+        let mut alone = Vehicle::new(
+            structure.mass_kg,
+            structure.cg_m,
+            structure.inertia_axial_kgm2,
+            structure.inertia_transverse_kgm2,
+            motor,
+            st.motor.position_m,
+            Aerodynamics::from_shared(table),
+        )
+        .map_err(vehicle_err)?;
+        alone.thrust_scale = st.motor.thrust_scale;
+        alone.motor_stage = Some(st.name.clone());
+        let parachutes = build_parachutes(
+            spec,
+            &st.parachutes,
+            &format!("{field}.parachutes"),
+            &["separation", "apogee"],
+            &[format!("{}_burnout", st.name)],
+        )?;
+        configs.push(stack);
+        spent.push((alone, parachutes));
+    }
+
+    // Ignition and separation times, from the bottom stage (lit on the pad) up.
+    let n = spec.stages.len();
+    let mut stages = Vec::with_capacity(n);
+    let mut previous_separation = 0.0;
+    for k in (1..=n).rev() {
+        let st = &spec.stages[k - 1];
+        let field = format!("stages[{}].separation", k - 1);
+        let ignition = configs[k].ignition_s;
+        let separation_s = match st.separation {
+            SeparationSpec::AfterBurnout { delay_s } => configs[k].burnout_s() + delay_s,
+            SeparationSpec::Time { time_s } => time_s,
+            SeparationSpec::Never => f64::INFINITY,
+        };
+        if separation_s <= previous_separation && previous_separation.is_finite() {
+            return Err(model_err(
+                spec,
+                &format!("{field}.time"),
+                format!(
+                    "the stage would separate at {separation_s} s, not after the stage below it ({previous_separation} s); a stage separates after its ignition and after the stage below it"
+                ),
+            ));
+        }
+        let above_motor = if k == 1 {
+            &spec.motor
+        } else {
+            &spec.stages[k - 2].motor
+        };
+        let upper_ignition = separation_s + above_motor.ignition_delay_s;
+        configs[k - 1].ignition_s = upper_ignition;
+        let (alone, parachutes) = spent[k - 1].clone();
+        stages.push(Stage {
+            name: st.name.clone(),
+            separation_s,
+            upper: configs[k - 1].clone(),
+            spent: alone.ignited_at(ignition),
+            spent_offset_m: offsets[k - 1],
+            spent_parachutes: parachutes,
+        });
+        previous_separation = separation_s;
+    }
+    let stack = configs.swap_remove(n);
+    Ok((stack, stages))
+}
+
+/// A stage's parts, its positions `offset_m` aft of the nose tip.
+fn own_parts(st: &StageSpec, offset_m: f64) -> AirframeParts<'_> {
+    AirframeParts {
+        offset_m,
+        body_tubes: &st.body_tubes,
+        transitions: &st.transitions,
+        fins: &st.fins,
+    }
+}
