@@ -91,7 +91,6 @@ pub fn merge(dirs: Vec<PathBuf>, out: PathBuf, quiet: bool) -> Result<()> {
 /// Write the results of complete run directories into `out`: flights.csv, nominal.csv, landing.json,
 /// landing.kml and the plots.
 fn finish(dirs: &[PathBuf], out: &Path, quiet: bool) -> Result<()> {
-    use apogee_report::kml::{write_kml, KmlScene};
     use apogee_report::mc_plots::{envelope, histogram, landing_map, EnvelopeData};
     let res = collect(dirs)?;
     std::fs::create_dir_all(out).with_context(|| format!("creating {}", out.display()))?;
@@ -162,7 +161,42 @@ fn finish(dirs: &[PathBuf], out: &Path, quiet: bool) -> Result<()> {
     let apogee = apogee_montecarlo::analyse(&apogees).map_err(anyhow::Error::msg)?;
     let mut alt = apogee_montecarlo::RunningStats::new();
     apogee_alt.iter().for_each(|&a| alt.push(a));
-    let json = serde_json::json!({
+    // Each spent stage's landings, from its own columns (a flight in which it did not separate has none).
+    let mut bodies = Vec::new();
+    for name in study.stage_names() {
+        let (be, bn) = (
+            col(&format!("{name}_landing_east_m")),
+            col(&format!("{name}_landing_north_m")),
+        );
+        let points: Vec<[f64; 2]> = res
+            .rows
+            .values()
+            .filter(|row| ist.and_then(|i| row.split(',').nth(i)) == Some("ok"))
+            .filter_map(|row| {
+                let c: Vec<&str> = row.split(',').collect();
+                let get =
+                    |i: Option<usize>| i.and_then(|i| c.get(i)).and_then(|s| s.parse::<f64>().ok());
+                Some([get(be)?, get(bn)?]).filter(|p| p[0].is_finite() && p[1].is_finite())
+            })
+            .collect();
+        bodies.push((name, points));
+    }
+    let mut bodies_json = Vec::new();
+    let mut body_analyses = Vec::new();
+    for (name, points) in &bodies {
+        let analysis = if points.len() >= 2 {
+            Some(apogee_montecarlo::analyse(points).map_err(anyhow::Error::msg)?)
+        } else {
+            None
+        };
+        bodies_json.push(serde_json::json!({
+            "name": name,
+            "landed": points.len(),
+            "landing": analysis,
+        }));
+        body_analyses.push(analysis);
+    }
+    let mut json = serde_json::json!({
         "flights": res.info.flights,
         "failed": failed,
         "seed": res.info.seed,
@@ -170,49 +204,56 @@ fn finish(dirs: &[PathBuf], out: &Path, quiet: bool) -> Result<()> {
         "landing": landing,
         "apogee_position": apogee,
     });
+    if !bodies_json.is_empty() {
+        json["bodies"] = serde_json::Value::Array(bodies_json);
+    }
     apogee_report::write_atomically(
         &out.join("landing.json"),
         serde_json::to_string_pretty(&json)?.as_bytes(),
     )?;
 
-    // KML: pad, landings, circles and ellipses around the mean landing point, the nominal trajectory.
-    let site = &study.nominal.site;
-    let (lat0, lon0) = (site.latitude_deg, site.longitude_deg);
-    let earth = &study.nominal.earth;
-    let center = [landing.mean_east_m, landing.mean_north_m];
-    let mut curves: Vec<(String, Vec<[f64; 2]>)> = Vec::new();
-    for c in &landing.circles {
-        curves.push((
-            format!("CEP {:.0}%", 100.0 * c.probability),
-            c.polygon(center, 72),
-        ));
-    }
-    for e in landing.ellipses.iter().filter(|e| e.sigma.fract() == 0.0) {
-        curves.push((
-            format!("{:.0}-sigma ellipse", e.sigma),
-            e.polygon(center, 72),
-        ));
-    }
-    let to_ll = |p: &[f64; 2]| earth.latlon_deg_of_pad_offset(p[0], p[1]);
-    let regions: Vec<(String, Vec<(f64, f64)>)> = curves
-        .iter()
-        .map(|(name, pts)| (name.clone(), pts.iter().map(to_ll).collect()))
-        .collect();
-    let landing_ll: Vec<(f64, f64)> = landings.iter().map(to_ll).collect();
+    // KML: pad, landings, circles and ellipses around the mean landing point, the nominal trajectory; one file
+    // for the top stage and one for each spent stage.
     let trajectory: Vec<(f64, f64, f64)> = study
         .nominal_flight
         .trajectory
         .iter()
         .map(|s| (s.latitude_deg, s.longitude_deg, s.altitude_asl_m))
         .collect();
-    let scene = KmlScene {
-        name: &study.nominal.name,
-        pad: (lat0, lon0, site.elevation_m),
-        landings: &landing_ll,
-        regions: &regions,
-        trajectory: &trajectory,
-    };
-    write_kml(&out.join("landing.kml"), &scene)?;
+    let curves = landing_kml(
+        &out.join("landing.kml"),
+        &study,
+        &study.nominal.name,
+        &landings,
+        &landing,
+        &trajectory,
+    )?;
+    for ((name, points), analysis) in bodies.iter().zip(&body_analyses) {
+        let Some(analysis) = analysis else { continue };
+        let trajectory: Vec<(f64, f64, f64)> = study
+            .nominal_flight
+            .bodies
+            .iter()
+            .filter(|b| &b.name == name)
+            .flat_map(|b| b.trajectory.iter())
+            .map(|s| (s.latitude_deg, s.longitude_deg, s.altitude_asl_m))
+            .collect();
+        let title = format!("{}: {name}", study.nominal.name);
+        let curves = landing_kml(
+            &out.join(format!("landing-{name}.kml")),
+            &study,
+            &title,
+            points,
+            analysis,
+            &trajectory,
+        )?;
+        landing_map(
+            &out.join(format!("landing_map-{name}.svg")),
+            &format!("{title}: landing points ({} flights)", points.len()),
+            points,
+            &curves,
+        )?;
+    }
 
     // Plots.
     landing_map(
@@ -283,6 +324,22 @@ fn finish(dirs: &[PathBuf], out: &Path, quiet: bool) -> Result<()> {
             landing.mean_north_m,
             c50.map(|c| c.radius_m).unwrap_or(f64::NAN),
         );
+        for ((name, points), analysis) in bodies.iter().zip(&body_analyses) {
+            match analysis {
+                Some(a) => println!(
+                    "stage {name}: {} landed; landing mean {:.0} m east, {:.0} m north; CEP50 {:.0} m (landing-{name}.kml, landing_map-{name}.svg)",
+                    points.len(),
+                    a.mean_east_m,
+                    a.mean_north_m,
+                    a.circles
+                        .iter()
+                        .find(|c| (c.probability - 0.5).abs() < 1e-9)
+                        .map(|c| c.radius_m)
+                        .unwrap_or(f64::NAN),
+                ),
+                None => println!("stage {name}: {} landed, too few for a landing analysis", points.len()),
+            }
+        }
         println!(
             "wrote {}/flights.csv, nominal.csv, landing.json, landing.kml and the plots landing_map, apogee_histogram, altitude_envelope, speed_envelope (.svg and .png)",
             out.display()
@@ -323,4 +380,49 @@ fn envelope_span(
         _ => format!("no time at which {pct}% of {of} were climbing"),
     };
     (span, note)
+}
+
+/// Writes a KML file of landing points with their CEP circles and integer-sigma ellipses around the mean
+/// landing point, and a trajectory; returns the curves (pad east/north) for the landing map.
+fn landing_kml(
+    path: &Path,
+    study: &Study,
+    name: &str,
+    landings: &[[f64; 2]],
+    landing: &apogee_montecarlo::Dispersion2d,
+    trajectory: &[(f64, f64, f64)],
+) -> Result<Vec<(String, Vec<[f64; 2]>)>> {
+    use apogee_report::kml::{write_kml, KmlScene};
+    let site = &study.nominal.site;
+    let (lat0, lon0) = (site.latitude_deg, site.longitude_deg);
+    let earth = &study.nominal.earth;
+    let center = [landing.mean_east_m, landing.mean_north_m];
+    let mut curves: Vec<(String, Vec<[f64; 2]>)> = Vec::new();
+    for c in &landing.circles {
+        curves.push((
+            format!("CEP {:.0}%", 100.0 * c.probability),
+            c.polygon(center, 72),
+        ));
+    }
+    for e in landing.ellipses.iter().filter(|e| e.sigma.fract() == 0.0) {
+        curves.push((
+            format!("{:.0}-sigma ellipse", e.sigma),
+            e.polygon(center, 72),
+        ));
+    }
+    let to_ll = |p: &[f64; 2]| earth.latlon_deg_of_pad_offset(p[0], p[1]);
+    let regions: Vec<(String, Vec<(f64, f64)>)> = curves
+        .iter()
+        .map(|(name, pts)| (name.clone(), pts.iter().map(to_ll).collect()))
+        .collect();
+    let landing_ll: Vec<(f64, f64)> = landings.iter().map(to_ll).collect();
+    let scene = KmlScene {
+        name,
+        pad: (lat0, lon0, site.elevation_m),
+        landings: &landing_ll,
+        regions: &regions,
+        trajectory,
+    };
+    write_kml(path, &scene)?;
+    Ok(curves)
 }

@@ -374,3 +374,60 @@ fn a_separation_on_the_rail_is_an_error() {
     let e = apogee_flight::simulate(&m).unwrap_err().to_string();
     assert!(e.contains("booster") && e.contains("rail"), "{e}");
 }
+
+/// A Monte Carlo of the two-stage example analyses each body's landing: the booster's landings are columns of
+/// flights.csv, with their own CEPs in landing.json and their own KML.
+#[test]
+fn monte_carlo_analyses_each_bodys_landing() {
+    let dir = std::env::temp_dir().join(format!("apogee-two-stage-mc-{}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&dir);
+    let out = Command::new(env!("CARGO_BIN_EXE_apogee"))
+        .args([
+            "mc",
+            example().to_str().unwrap(),
+            "-n",
+            "24",
+            "--out",
+            dir.to_str().unwrap(),
+            "-q",
+        ])
+        .output()
+        .unwrap();
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let flights = std::fs::read_to_string(dir.join("flights.csv")).unwrap();
+    let header: Vec<&str> = flights.lines().next().unwrap().split(',').collect();
+    let ie = header
+        .iter()
+        .position(|c| *c == "booster_landing_east_m")
+        .unwrap();
+    let im = header.iter().position(|c| *c == "landing_east_m").unwrap();
+    // The booster lands nearer the pad than the sustainer on every flight (it drifts under its drogue from
+    // 500 m, the sustainer from 3 km).
+    for row in flights.lines().skip(1) {
+        let c: Vec<f64> = row
+            .split(',')
+            .skip(2)
+            .map(|x| x.parse().unwrap_or(f64::NAN))
+            .collect();
+        let (booster, main) = (c[ie - 2], c[im - 2]);
+        assert!(booster.is_finite() && booster.abs() < main.abs(), "{row}");
+    }
+    let landing: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(dir.join("landing.json")).unwrap()).unwrap();
+    let b = &landing["bodies"][0];
+    assert_eq!(b["name"], "booster");
+    assert_eq!(b["landed"], 24);
+    let cep = b["landing"]["circles"][1]["radius_m"].as_f64().unwrap();
+    let main_cep = landing["landing"]["circles"][1]["radius_m"]
+        .as_f64()
+        .unwrap();
+    assert!(cep > 0.0 && cep < main_cep, "{cep} vs {main_cep}");
+    let kml = std::fs::read_to_string(dir.join("landing-booster.kml")).unwrap();
+    assert!(kml.contains("CEP 50%"), "{kml}");
+    assert!(dir.join("landing_map-booster.svg").exists());
+    std::fs::remove_dir_all(&dir).unwrap();
+}

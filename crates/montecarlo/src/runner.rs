@@ -71,6 +71,11 @@ pub const SUMMARY_COLUMNS: [&str; 16] = [
     "landing_longitude_deg",
 ];
 
+/// The columns of each spent stage's landing in flights.csv, after [`SUMMARY_COLUMNS`], named
+/// `<stage>_landing_east_m` and so on (NaN for a flight in which the stage did not separate).
+pub const BODY_LANDING_COLUMNS: [&str; 3] =
+    ["landing_east_m", "landing_north_m", "landing_distance_m"];
+
 /// A mission with its dispersions, ready to fly many times.
 pub struct Study {
     pub mission_path: PathBuf,
@@ -279,6 +284,19 @@ impl Study {
         })
     }
 
+    /// The spent stages of the nominal mission, in the order they separate.
+    pub fn stage_names(&self) -> Vec<String> {
+        self.nominal.stages.iter().map(|s| s.name.clone()).collect()
+    }
+
+    /// The spent stages' landing columns of flights.csv ([`BODY_LANDING_COLUMNS`] per stage).
+    pub fn body_columns(&self) -> Vec<String> {
+        self.stage_names()
+            .iter()
+            .flat_map(|n| BODY_LANDING_COLUMNS.map(|c| format!("{n}_{c}")))
+            .collect()
+    }
+
     /// Names of the drawn columns of flights.csv.
     pub fn drawn_columns(&self) -> Vec<String> {
         self.set
@@ -306,7 +324,11 @@ impl Study {
             index,
             status: format!("failed: {}", why.replace(['\n', '\r'], " ")),
             drawn,
-            summary: vec![f64::NAN; SUMMARY_COLUMNS.len()],
+            summary: vec![
+                f64::NAN;
+                SUMMARY_COLUMNS.len()
+                    + BODY_LANDING_COLUMNS.len() * self.nominal.stages.len()
+            ],
             grid: vec![f64::NAN; self.grid.len() * GRID_VARIABLES.len()],
         };
         let mut mission = if self.set.dispersions.is_empty() {
@@ -336,7 +358,7 @@ impl Study {
                 index,
                 status: "ok".into(),
                 drawn,
-                summary: summary_row(&f),
+                summary: summary_row(&f, &self.nominal.stages),
                 grid: if with_grid {
                     grid_values(&f, &self.grid)
                 } else {
@@ -362,9 +384,9 @@ fn build(
     Ok(apogee_mission::build_cached(&spec, cache)?)
 }
 
-fn summary_row(f: &apogee_flight::Flight) -> Vec<f64> {
+fn summary_row(f: &apogee_flight::Flight, stages: &[apogee_flight::Stage]) -> Vec<f64> {
     let s = &f.summary;
-    vec![
+    let mut row = vec![
         s.apogee.altitude_agl_m,
         s.apogee.barometric_altitude_agl_m,
         s.apogee.time_s,
@@ -381,7 +403,14 @@ fn summary_row(f: &apogee_flight::Flight) -> Vec<f64> {
         s.landing.speed_mps,
         s.landing.latitude_deg,
         s.landing.longitude_deg,
-    ]
+    ];
+    for stage in stages {
+        match s.bodies.iter().find(|b| b.name == stage.name) {
+            Some(b) => row.extend([b.landing.east_m, b.landing.north_m, b.landing.distance_m]),
+            None => row.extend([f64::NAN; BODY_LANDING_COLUMNS.len()]),
+        }
+    }
+    row
 }
 
 /// The ascent's state on the grid, linear between trajectory rows; NaN after apogee or outside the record.
@@ -479,6 +508,10 @@ pub fn flights_header(study: &Study) -> String {
     for c in SUMMARY_COLUMNS {
         h.push(',');
         h.push_str(c);
+    }
+    for c in study.body_columns() {
+        h.push(',');
+        h.push_str(&c);
     }
     h
 }
