@@ -5,11 +5,13 @@
 //! mission.toml --parse--> MissionSpec --build--> apogee_flight::Mission
 //! ```
 
+mod aero_build;
 pub mod build;
 mod cache;
 pub mod engine;
 pub mod error;
 mod geometry;
+mod motor_build;
 pub mod ork;
 pub mod parse;
 mod parse_rocket;

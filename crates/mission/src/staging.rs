@@ -7,11 +7,10 @@
 //! Its aerodynamics are those of its whole geometry (the nose to the bottom stage's aft end), estimated when
 //! `[rocket.drag]` is estimated or from the stage's `stack_drag`.
 
-use crate::build::{
-    aero_table, aft_end, build_parachutes, model_err, motor_curve, AirframeParts, AirframeSource,
-    BuildCache,
-};
+use crate::aero_build::{aero_table, aft_end, AirframeParts, AirframeSource};
+use crate::build::{build_parachutes, model_err, BuildCache};
 use crate::error::MissionError;
+use crate::motor_build::motor_curve;
 use crate::spec::{MissionSpec, SeparationSpec, StageSpec};
 use apogee_flight::mass::MassPart;
 use apogee_flight::{Aerodynamics, Stage, Vehicle};
