@@ -18,7 +18,7 @@ pub fn aero(path: PathBuf, out: PathBuf, max_mach: f64, max_alpha: f64) -> Resul
     let v = &m.vehicle;
     let t = &v.aero.table;
     let d = v.aero.reference_diameter_m;
-    let t_burn = v.motor.burn_time();
+    let t_burn = v.burnout_s();
     let (cg0, cg1) = (v.mass_state(0.0).cg_m, v.mass_state(t_burn + 1.0).cg_m);
     std::fs::create_dir_all(&out).with_context(|| format!("creating {}", out.display()))?;
     let n = (max_mach / 0.01).round() as usize;

@@ -86,10 +86,11 @@ impl<'a> Body<'a> {
     /// Records burnout once its time has come; returns whether it was recorded now. An air-started motor's
     /// ignition is recorded here too when its time has come.
     pub(crate) fn burn_out_if_due(&mut self, t: f64, r: &Vector3<f64>, v: &Vector3<f64>) -> bool {
-        if !self.ignition_done && t >= self.vehicle.ignition_s - 1e-12 {
+        if !self.ignition_done && t >= self.vehicle.ignition_s() - 1e-12 {
             self.ignition_done = true;
             let name = self.vehicle.motor_event("ignition");
-            self.rec.event(&name, self.vehicle.ignition_s.max(t), r, v);
+            self.rec
+                .event(&name, self.vehicle.ignition_s().max(t), r, v);
         }
         if self.burnout_done || t < self.burn_time() - 1e-12 {
             return false;

@@ -53,7 +53,6 @@ pub struct Ascent<'a> {
     vehicle: &'a Vehicle,
     area: f64,
     diameter: f64,
-    x_nozzle: f64,
     /// Earth's rotation vector in world axes (zero when rotation is off).
     omega_earth: Vector3<f64>,
 }
@@ -118,7 +117,6 @@ impl<'a> Ascent<'a> {
             vehicle,
             area: vehicle.aero.reference_area_m2,
             diameter: vehicle.aero.reference_diameter_m,
-            x_nozzle: vehicle.motor_position_m,
             omega_earth: earth_rotation_vector(m),
         }
     }
@@ -220,8 +218,7 @@ impl<'a> Ascent<'a> {
             (0.0, 0.0)
         };
         if powered {
-            let le = self.x_nozzle - ms.cg_m;
-            let jd = ms.mass_flow_kg_s * le * le;
+            let jd = veh.jet_damping(t, &ms);
             mom.y -= jd * w.y;
             mom.z -= jd * w.z;
         }

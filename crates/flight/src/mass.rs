@@ -7,7 +7,7 @@
 use apogee_numerics::Table1;
 
 use crate::error::FlightError;
-use crate::mission::Vehicle;
+use crate::mission::{Mount, Vehicle};
 
 /// The rocket's inertias tabulated at the motor's knots, whose segment slopes give dI/dt for the
 /// variable-mass rotational equation.
@@ -15,7 +15,9 @@ use crate::mission::Vehicle;
 pub struct InertiaHistory {
     axial: Table1,
     transverse: Table1,
-    burn_time: f64,
+    /// The first ignition and the last burnout (flight time).
+    start: f64,
+    end: f64,
 }
 
 impl InertiaHistory {
@@ -23,21 +25,39 @@ impl InertiaHistory {
         InertiaHistory {
             axial: Table1::constant(0.0),
             transverse: Table1::constant(0.0),
-            burn_time: 0.0,
+            start: 0.0,
+            end: 0.0,
         }
     }
 
-    /// The inertias at the motor's knots, for their rates; an error (naming what is wrong) when they cannot be
-    /// tabulated, e.g. a non-finite inertia, rather than a silent zero rate.
+    /// The inertias at every mount's knots (in flight time), for their rates; an error (naming what is wrong)
+    /// when they cannot be tabulated, e.g. a non-finite inertia, rather than a silent zero rate.
     pub(crate) fn new(v: &Vehicle) -> Result<Self, FlightError> {
         let mut ts: Vec<f64> = v
-            .motor
-            .knot_times()
-            .filter(|t| t.is_finite() && *t >= 0.0)
+            .mounts
+            .iter()
+            .filter(|m| m.ignition_s.is_finite())
+            .flat_map(|m| {
+                m.motor
+                    .knot_times()
+                    .filter(|t| t.is_finite() && *t >= 0.0)
+                    .map(move |t| t + m.ignition_s)
+            })
             .collect();
+        ts.sort_by(f64::total_cmp);
         ts.dedup_by(|a, b| *a <= *b);
+        let start = v.ignition_s();
+        let end = v.burnout_s();
+        if !start.is_finite() {
+            // Motors that never light (a stage above one that never separates): no rates.
+            return Ok(InertiaHistory {
+                start,
+                end,
+                ..Self::placeholder()
+            });
+        }
         if ts.len() < 2 {
-            ts = vec![0.0, v.motor.burn_time().max(1e-6)];
+            ts = vec![start, start + (end - start).max(1e-6)];
         }
         let (mut ia, mut it) = (Vec::with_capacity(ts.len()), Vec::with_capacity(ts.len()));
         for &t in &ts {
@@ -45,7 +65,6 @@ impl InertiaHistory {
             ia.push(m.inertia_axial_kgm2);
             it.push(m.inertia_transverse_kgm2);
         }
-        let burn_time = v.motor.burn_time();
         let table = |name: &str, values: Vec<f64>| {
             Table1::new(ts.clone(), values).map_err(|e| {
                 FlightError::Invalid(format!(
@@ -56,14 +75,15 @@ impl InertiaHistory {
         Ok(InertiaHistory {
             axial: table("axial", ia)?,
             transverse: table("transverse", it)?,
-            burn_time,
+            start,
+            end,
         })
     }
 
-    /// (dI_axial/dt, dI_transverse/dt) at time t; zero outside the burn.
+    /// (dI_axial/dt, dI_transverse/dt) at flight time t; zero outside the burn.
     #[inline]
     pub fn rates(&self, t: f64) -> (f64, f64) {
-        if t < 0.0 || t >= self.burn_time {
+        if t < self.start || t >= self.end {
             return (0.0, 0.0);
         }
         (self.axial.derivative(t), self.transverse.derivative(t))
@@ -119,29 +139,69 @@ pub struct MassState {
 }
 
 impl Vehicle {
-    /// Mass properties at flight time `t`. Before the motor's ignition it is full and gives no thrust.
+    /// Mass properties at flight time `t`. A mount before its ignition is full and gives no thrust. The motors of
+    /// a cluster sit on a ring of radius r about the axis: each adds m r^2 to the axial inertia, and N motors
+    /// evenly spaced (N >= 2) add N m r^2 / 2 about each transverse axis (the parallel-axis theorem, Meriam &
+    /// Kraige app. B; sum of cos^2 over N even angles is N/2).
     pub fn mass_state(&self, t: f64) -> MassState {
-        let tau = t - self.ignition_s;
-        let mut m = self.motor.state(tau);
-        if tau < 0.0 {
-            m.thrust_n = 0.0;
-            m.mass_flow_kg_s = 0.0;
+        let mut mass = self.dry_mass_kg;
+        let mut moment = self.dry_mass_kg * self.dry_cg_m;
+        let mut flow = 0.0;
+        let mut thrust = 0.0;
+        let mut states = [(0.0, 0.0, 0.0, 0.0, 0.0); 4];
+        let mut more = Vec::new();
+        for (k, mount) in self.mounts.iter().enumerate() {
+            let tau = t - mount.ignition_s;
+            let mut m = mount.motor.state(tau);
+            if tau < 0.0 {
+                m.thrust_n = 0.0;
+                m.mass_flow_kg_s = 0.0;
+            }
+            let n = mount.count as f64;
+            let x = mount.position_m - m.center_from_nozzle_m;
+            mass += n * m.mass_kg;
+            moment += n * m.mass_kg * x;
+            flow += n * m.mass_flow_kg_s;
+            thrust += n * m.thrust_n;
+            let entry = (
+                n * m.mass_kg,
+                x,
+                m.inertia_axial_kgm2,
+                m.inertia_transverse_kgm2,
+                n,
+            );
+            if k < states.len() {
+                states[k] = entry;
+            } else {
+                more.push(entry);
+            }
         }
-        let x_motor = self.motor_position_m - m.center_from_nozzle_m;
-        let mass = self.dry_mass_kg + m.mass_kg;
-        let cg = (self.dry_mass_kg * self.dry_cg_m + m.mass_kg * x_motor) / mass;
+        let cg = moment / mass;
         let d_dry = self.dry_cg_m - cg;
-        let d_mot = x_motor - cg;
+        let mut axial = self.dry_inertia_axial_kgm2;
+        let mut transverse = self.dry_inertia_transverse_kgm2 + self.dry_mass_kg * d_dry * d_dry;
+        let count = self.mounts.len();
+        for (mount, &(mass_k, x, ia, itr, n)) in self
+            .mounts
+            .iter()
+            .zip(states.iter().take(count.min(4)).chain(more.iter()))
+        {
+            let d = x - cg;
+            let r2 = mount.radius_m * mount.radius_m;
+            axial += n * ia + mass_k * r2;
+            transverse += n * itr;
+            transverse += mass_k * d * d;
+            if mount.count >= 2 {
+                transverse += 0.5 * mass_k * r2;
+            }
+        }
         MassState {
             mass_kg: mass,
-            mass_flow_kg_s: m.mass_flow_kg_s,
+            mass_flow_kg_s: flow,
             cg_m: cg,
-            inertia_axial_kgm2: self.dry_inertia_axial_kgm2 + m.inertia_axial_kgm2,
-            inertia_transverse_kgm2: self.dry_inertia_transverse_kgm2
-                + self.dry_mass_kg * d_dry * d_dry
-                + m.inertia_transverse_kgm2
-                + m.mass_kg * d_mot * d_mot,
-            thrust_ref_n: m.thrust_n,
+            inertia_axial_kgm2: axial,
+            inertia_transverse_kgm2: transverse,
+            thrust_ref_n: thrust,
         }
     }
 
@@ -149,10 +209,72 @@ impl Vehicle {
     /// model.
     #[inline]
     pub fn inertia_rates(&self, t: f64) -> (f64, f64) {
-        self.inertia_history.rates(t - self.ignition_s)
+        self.inertia_history.rates(t)
     }
 
-    /// The dry airframe (without the motor) as a part.
+    /// Whether a motor burns at flight time `t`.
+    #[inline]
+    pub fn burning(&self, t: f64) -> bool {
+        self.mounts.iter().any(|m| m.burning(t))
+    }
+
+    /// Flight time of the last motor's burnout \[s\].
+    #[inline]
+    pub fn burnout_s(&self) -> f64 {
+        self.mounts
+            .iter()
+            .map(Mount::burnout_s)
+            .fold(f64::NEG_INFINITY, f64::max)
+    }
+
+    /// Thrust at flight time `t` and ambient pressure `pressure_pa`, every mount's with its thrust scale; zero
+    /// outside the burns.
+    #[inline]
+    pub fn thrust_at(&self, t: f64, pressure_pa: f64) -> f64 {
+        let mut thrust = 0.0;
+        for m in &self.mounts {
+            if m.burning(t) {
+                thrust += m.motor.thrust_at(t - m.ignition_s, pressure_pa).max(0.0)
+                    * m.count as f64
+                    * m.thrust_scale;
+            }
+        }
+        thrust
+    }
+
+    /// Jet damping coefficient sum mdot_i l_i^2 at flight time `t` for the mass state `ms`, with l_i the
+    /// distance from its centre of mass to each burning mount's nozzle exit.
+    #[inline]
+    pub fn jet_damping(&self, t: f64, ms: &MassState) -> f64 {
+        let cg_m = ms.cg_m;
+        if let [m] = self.mounts.as_slice() {
+            let le = m.position_m - cg_m;
+            return ms.mass_flow_kg_s * le * le;
+        }
+        let mut jd = 0.0;
+        for m in &self.mounts {
+            if m.burning(t) {
+                let le = m.position_m - cg_m;
+                jd += m.motor.state(t - m.ignition_s).mass_flow_kg_s * m.count as f64 * le * le;
+            }
+        }
+        jd
+    }
+
+    /// The first kink of a thrust curve after flight time `t` (the ignitions among them).
+    pub fn next_thrust_break(&self, t: f64) -> f64 {
+        self.mounts
+            .iter()
+            .flat_map(|m| {
+                std::iter::once(0.0)
+                    .chain(m.motor.thrust_breaks().iter().copied())
+                    .map(move |b| b + m.ignition_s)
+            })
+            .filter(|&b| b > t + 1e-9)
+            .fold(f64::INFINITY, f64::min)
+    }
+
+    /// The dry airframe (without the motors) as a part.
     pub fn dry_part(&self) -> MassPart {
         MassPart {
             mass_kg: self.dry_mass_kg,
@@ -162,52 +284,15 @@ impl Vehicle {
         }
     }
 
-    /// The whole vehicle, motor full and unlit, as a part (how an upper stage rides on the stage below it).
+    /// The whole vehicle, motors full and unlit, as a part (how an upper stage rides on the stage below it).
     pub fn unlit_part(&self) -> MassPart {
-        let m = self.motor.state(0.0);
-        MassPart::combine(&[
-            self.dry_part(),
-            MassPart {
-                mass_kg: m.mass_kg,
-                cg_m: self.motor_position_m - m.center_from_nozzle_m,
-                inertia_axial_kgm2: m.inertia_axial_kgm2,
-                inertia_transverse_kgm2: m.inertia_transverse_kgm2,
-            },
-        ])
-    }
-
-    /// Whether the motor burns at flight time `t` (from its ignition to its burnout).
-    #[inline]
-    pub fn burning(&self, t: f64) -> bool {
-        t >= self.ignition_s && t < self.burnout_s()
-    }
-
-    /// Flight time of the motor's burnout \[s\].
-    #[inline]
-    pub fn burnout_s(&self) -> f64 {
-        self.ignition_s + self.motor.burn_time()
-    }
-
-    /// Thrust at flight time `t` and ambient pressure `pressure_pa`, with the vehicle's thrust scale; zero
-    /// outside the burn.
-    #[inline]
-    pub fn thrust_at(&self, t: f64, pressure_pa: f64) -> f64 {
-        if !self.burning(t) {
-            return 0.0;
+        let m = self.mass_state(self.ignition_s() - 1.0);
+        MassPart {
+            mass_kg: m.mass_kg,
+            cg_m: m.cg_m,
+            inertia_axial_kgm2: m.inertia_axial_kgm2,
+            inertia_transverse_kgm2: m.inertia_transverse_kgm2,
         }
-        self.motor
-            .thrust_at(t - self.ignition_s, pressure_pa)
-            .max(0.0)
-            * self.thrust_scale
-    }
-
-    /// The first kink of the thrust curve after flight time `t` (its ignition among them).
-    pub fn next_thrust_break(&self, t: f64) -> f64 {
-        std::iter::once(0.0)
-            .chain(self.motor.thrust_breaks().iter().copied())
-            .map(|b| b + self.ignition_s)
-            .find(|&b| b > t + 1e-9)
-            .unwrap_or(f64::INFINITY)
     }
 
     /// Static margin in calibres at Mach `mach` and time `t`: (x_cp - x_cg) / d, with the small-angle centre

@@ -65,7 +65,51 @@ impl Aerodynamics {
     }
 }
 
-/// The rocket: dry airframe, motor and aerodynamics.
+/// A motor mount: `count` identical motors, on the axis (one) or evenly spaced on a ring (a cluster), all lit at
+/// one time.
+#[derive(Debug, Clone)]
+pub struct Mount {
+    /// One motor of the mount.
+    pub motor: MotorCurve,
+    /// Nozzle exit position from the nose tip.
+    pub position_m: f64,
+    /// Motors in the mount, identical (at least 1).
+    pub count: u32,
+    /// Radius of the ring their axes sit on (0 for one motor on the axis).
+    pub radius_m: f64,
+    /// Flight time of the motors' ignition \[s\]: 0 for motors lit on the pad, later for an air-start. Before
+    /// it they are full and give no thrust.
+    pub ignition_s: f64,
+    /// Factor on the thrust curve at the same propellant mass and burn time (a specific-impulse error); 1 by
+    /// default.
+    pub thrust_scale: f64,
+}
+
+impl Mount {
+    /// One motor on the axis, lit on the pad.
+    pub fn single(motor: MotorCurve, position_m: f64) -> Self {
+        Mount {
+            motor,
+            position_m,
+            count: 1,
+            radius_m: 0.0,
+            ignition_s: 0.0,
+            thrust_scale: 1.0,
+        }
+    }
+
+    /// Flight time of the mount's burnout \[s\].
+    pub fn burnout_s(&self) -> f64 {
+        self.ignition_s + self.motor.burn_time()
+    }
+
+    /// Whether the mount burns at flight time `t`.
+    pub fn burning(&self, t: f64) -> bool {
+        t >= self.ignition_s && t < self.burnout_s()
+    }
+}
+
+/// The rocket: dry airframe, motors and aerodynamics.
 #[derive(Debug, Clone)]
 pub struct Vehicle {
     /// Airframe without motor: mass, centre of mass from the nose tip, inertias about its centre of mass.
@@ -73,25 +117,18 @@ pub struct Vehicle {
     pub dry_cg_m: f64,
     pub dry_inertia_axial_kgm2: f64,
     pub dry_inertia_transverse_kgm2: f64,
-    pub motor: MotorCurve,
-    /// Nozzle exit position from the nose tip.
-    pub motor_position_m: f64,
+    /// The motor mounts (at least one); the first is the main one (its motor names the vehicle's in summaries).
+    pub mounts: Vec<Mount>,
     pub aero: Aerodynamics,
-    /// Factor on the thrust curve at the same propellant mass and burn time (a specific-impulse error); 1 by
-    /// default.
-    pub thrust_scale: f64,
-    /// Derived from the fields above by [`Vehicle::new`].
+    /// Derived from the fields above by [`Vehicle::new`] (again by [`Vehicle::ignited_at`]).
     pub inertia_history: crate::mass::InertiaHistory,
-    /// Flight time of the motor's ignition \[s\]: 0 for a motor lit on the pad, later for an upper stage's
-    /// air-start. Before it the motor is full and gives no thrust.
-    pub ignition_s: f64,
-    /// The stage whose motor this is, when it is not the top stage's: its events are then named
+    /// The stage whose motors these are, when it is not the top stage's: its events are then named
     /// `<stage>_ignition` and `<stage>_burnout` (the top stage's are `ignition` and `burnout`).
     pub motor_stage: Option<String>,
 }
 
 impl Vehicle {
-    /// Assemble a vehicle and tabulate its inertia history.
+    /// Assemble a vehicle with one motor on its axis, lit on the pad, and tabulate its inertia history.
     #[allow(clippy::too_many_arguments)]
     pub fn new(
         dry_mass_kg: f64,
@@ -102,27 +139,81 @@ impl Vehicle {
         motor_position_m: f64,
         aero: Aerodynamics,
     ) -> Result<Self, crate::error::FlightError> {
+        Self::with_mounts(
+            dry_mass_kg,
+            dry_cg_m,
+            dry_inertia_axial_kgm2,
+            dry_inertia_transverse_kgm2,
+            vec![Mount::single(motor, motor_position_m)],
+            aero,
+        )
+    }
+
+    /// Assemble a vehicle with its motor mounts and tabulate its inertia history.
+    pub fn with_mounts(
+        dry_mass_kg: f64,
+        dry_cg_m: f64,
+        dry_inertia_axial_kgm2: f64,
+        dry_inertia_transverse_kgm2: f64,
+        mounts: Vec<Mount>,
+        aero: Aerodynamics,
+    ) -> Result<Self, crate::error::FlightError> {
+        if mounts.is_empty() || mounts.iter().any(|m| m.count == 0) {
+            return Err(crate::error::FlightError::Invalid(
+                "a vehicle needs at least one motor".into(),
+            ));
+        }
         let mut v = Vehicle {
             dry_mass_kg,
             dry_cg_m,
             dry_inertia_axial_kgm2,
             dry_inertia_transverse_kgm2,
-            motor,
-            motor_position_m,
+            mounts,
             aero,
-            thrust_scale: 1.0,
             inertia_history: crate::mass::InertiaHistory::placeholder(),
-            ignition_s: 0.0,
             motor_stage: None,
         };
         v.inertia_history = crate::mass::InertiaHistory::new(&v)?;
         Ok(v)
     }
 
-    /// The same vehicle with its motor lit at flight time `ignition_s`.
-    pub fn ignited_at(mut self, ignition_s: f64) -> Self {
-        self.ignition_s = ignition_s;
-        self
+    /// The main mount's motor.
+    pub fn motor(&self) -> &MotorCurve {
+        &self.mounts[0].motor
+    }
+
+    /// The main mount's nozzle exit from the nose tip.
+    pub fn motor_position_m(&self) -> f64 {
+        self.mounts[0].position_m
+    }
+
+    /// The aft-most nozzle exit from the nose tip (the one at the foot of the rail).
+    pub fn aft_nozzle_m(&self) -> f64 {
+        self.mounts
+            .iter()
+            .map(|m| m.position_m)
+            .fold(f64::NEG_INFINITY, f64::max)
+    }
+
+    /// Flight time of the first ignition \[s\].
+    pub fn ignition_s(&self) -> f64 {
+        self.mounts
+            .iter()
+            .map(|m| m.ignition_s)
+            .fold(f64::INFINITY, f64::min)
+    }
+
+    /// The same vehicle with its motors lit `ignition_s` later than they were (for a stage above another, lit
+    /// after its separation), its inertia history tabulated again.
+    pub fn ignited_at(mut self, ignition_s: f64) -> Result<Self, crate::error::FlightError> {
+        let shift = ignition_s - self.ignition_s();
+        if shift != 0.0 {
+            for m in &mut self.mounts {
+                m.ignition_s += shift;
+            }
+            self.inertia_history = crate::mass::InertiaHistory::new(&self)?;
+        }
+        Ok(self)
     }
 
     /// The name of the motor's event `what` (`ignition`, `burnout`): prefixed with its stage's name unless it

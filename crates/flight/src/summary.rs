@@ -87,6 +87,51 @@ pub struct MotorInfo {
     pub propellant_mass_kg: f64,
 }
 
+impl MotorInfo {
+    /// The vehicle's motors: one motor as it is; several (a cluster, several mounts) as `3 x D12-5 + C6-0`,
+    /// with their impulses and propellant summed and the main mount's burn time.
+    pub fn of(vehicle: &Vehicle) -> Self {
+        let motor = vehicle.motor();
+        if let [m] = vehicle.mounts.as_slice() {
+            if m.count == 1 {
+                return MotorInfo {
+                    name: motor.name().to_string(),
+                    classification: motor.classification(),
+                    total_impulse_ns: motor.total_impulse(),
+                    burn_time_s: motor.burn_time(),
+                    propellant_mass_kg: motor.initial_propellant_mass(),
+                };
+            }
+        }
+        let each = |f: &dyn Fn(&crate::mission::Mount) -> String| {
+            vehicle
+                .mounts
+                .iter()
+                .map(|m| match m.count {
+                    1 => f(m),
+                    n => format!("{n} x {}", f(m)),
+                })
+                .collect::<Vec<_>>()
+                .join(" + ")
+        };
+        MotorInfo {
+            name: each(&|m| m.motor.name().to_string()),
+            classification: each(&|m| m.motor.classification()),
+            total_impulse_ns: vehicle
+                .mounts
+                .iter()
+                .map(|m| m.count as f64 * m.motor.total_impulse())
+                .sum(),
+            burn_time_s: motor.burn_time(),
+            propellant_mass_kg: vehicle
+                .mounts
+                .iter()
+                .map(|m| m.count as f64 * m.motor.initial_propellant_mass())
+                .sum(),
+        }
+    }
+}
+
 #[derive(Debug, Clone, Serialize, PartialEq)]
 pub struct Summary {
     pub mission: String,
@@ -217,7 +262,6 @@ impl Summary {
         // The events' own positions, located exactly in time (not the nearest output row).
         let geo = |e: &EventRecord| (e.latitude_deg, e.longitude_deg);
         let (alat, alon) = geo(apogee);
-        let motor = &vehicle.motor;
         Ok(Summary {
             mission: m.name.clone(),
             apogee_version: env!("CARGO_PKG_VERSION"),
@@ -256,13 +300,7 @@ impl Summary {
                 note: "maxima from liftoff to apogee, over every integrator step and output sample",
             },
             landing: landing_of(landing),
-            motor: MotorInfo {
-                name: motor.name().to_string(),
-                classification: motor.classification(),
-                total_impulse_ns: motor.total_impulse(),
-                burn_time_s: motor.burn_time(),
-                propellant_mass_kg: motor.initial_propellant_mass(),
-            },
+            motor: MotorInfo::of(vehicle),
             events: events.iter().map(|e| EventTime { name: e.name.clone(), time_s: e.time_s }).collect(),
             bodies: Vec::new(),
         })

@@ -6,7 +6,7 @@ use crate::cache::cached;
 pub use crate::cache::BuildCache;
 use crate::error::MissionError;
 use crate::geometry::check_geometry;
-use crate::motor_build::motor_curve;
+use crate::motor_build::{motor_curve, mount};
 use crate::spec::*;
 use apogee_environment::weather::{
     parse_profile_csv, parse_wyoming_sounding, read_reanalysis, Profile,
@@ -198,8 +198,8 @@ fn build_with(spec: &MissionSpec, cache: Option<&BuildCache>) -> Result<Mission,
     } else {
         crate::staging::build_stages(spec, vehicle, cache)?
     };
-    if rail.buttons_m[1] > vehicle.motor_position_m + 1e-9 {
-        return Err(model_err(spec, "rail.buttons", format!("the aft button at {} m is behind the nozzle exit at {} m; buttons must be on the airframe", rail.buttons_m[1], vehicle.motor_position_m)));
+    if rail.buttons_m[1] > vehicle.aft_nozzle_m() + 1e-9 {
+        return Err(model_err(spec, "rail.buttons", format!("the aft button at {} m is behind the nozzle exit at {} m; buttons must be on the airframe", rail.buttons_m[1], vehicle.aft_nozzle_m())));
     }
     let sim = &spec.simulation;
     let method = match sim.method {
@@ -405,7 +405,7 @@ fn build_vehicle(spec: &MissionSpec, cache: Option<&BuildCache>) -> Result<Vehic
         &parts,
         &r.drag,
         r.rasaero.as_ref(),
-        spec.motor.nozzle_exit_diameter_m,
+        spec.motor.nozzle_exit_equivalent_m(),
         "rocket",
         "drag",
         cache,
@@ -414,16 +414,13 @@ fn build_vehicle(spec: &MissionSpec, cache: Option<&BuildCache>) -> Result<Vehic
     let motor = motor_curve(spec, m, "motor", cache)?;
     let mut aero = Aerodynamics::from_shared(table);
     aero.drag_scale = r.drag_scale;
-    let mut v = Vehicle::new(
+    Vehicle::with_mounts(
         r.mass_kg,
         r.center_of_mass_m,
         r.inertia_axial_kgm2,
         r.inertia_transverse_kgm2,
-        motor,
-        m.position_m,
+        vec![mount(m, motor, 0.0)],
         aero,
     )
-    .map_err(|e| model_err(spec, "motor", e))?;
-    v.thrust_scale = m.thrust_scale;
-    Ok(v)
+    .map_err(|e| model_err(spec, "motor", e))
 }

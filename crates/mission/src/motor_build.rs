@@ -5,8 +5,23 @@ use crate::build::{model_err, BuildCache};
 use crate::cache::cached;
 use crate::error::MissionError;
 use crate::spec::*;
+use apogee_flight::mission::Mount;
 use apogee_propulsion::{read_engine_file, DryMass, GrainModel, MotorCurve};
 use std::sync::Arc;
+
+/// The mount of a motor spec: its `count` motors (a cluster on a ring of `cluster_radius`), its nozzle exit
+/// `offset_m` aft of the position given (a stage's forward end), lit on the pad (a stage above another is lit
+/// later by `Vehicle::ignited_at`).
+pub(crate) fn mount(m: &MotorSpec, motor: MotorCurve, offset_m: f64) -> Mount {
+    Mount {
+        motor,
+        position_m: offset_m + m.position_m,
+        count: m.count,
+        radius_m: m.cluster_radius_m,
+        ignition_s: 0.0,
+        thrust_scale: m.thrust_scale,
+    }
+}
 
 /// A motor's curve: its thrust-curve file with the grain model, or its hybrid engine fired (shared between
 /// builds); `field` names it in errors (`motor`, `stages[0].motor`).
@@ -93,6 +108,8 @@ fn solid_motor(
         key.thrust_scale = 1.0;
         key.ignition_after = None;
         key.ignition_delay_s = 0.0;
+        key.count = 1;
+        key.cluster_radius_m = 0.0;
         format!("{key:?}")
     };
     cached(cache.map(|c| &c.motors), motor_key, || {

@@ -538,6 +538,7 @@ fn parse_hybrid_motor(t: &Table) -> Result<MotorSpec, MissionError> {
     };
     let dry = engine.engine.dry.clone();
     let (ignition_after, ignition_delay_s) = parse_ignition(t)?;
+    let (count, cluster_radius_m) = parse_cluster(t)?;
     let m = MotorSpec {
         file: std::path::PathBuf::from(&source),
         position_m: t.quantity("position", D::Length, POS)?,
@@ -556,9 +557,32 @@ fn parse_hybrid_motor(t: &Table) -> Result<MotorSpec, MissionError> {
         hybrid: Some(HybridSpec { source, engine }),
         ignition_after,
         ignition_delay_s,
+        count,
+        cluster_radius_m,
     };
-    t.finish(&["hybrid", "position", "thrust_scale", "ignition"])?;
+    t.finish(&[
+        "hybrid",
+        "position",
+        "thrust_scale",
+        "ignition",
+        "count",
+        "cluster_radius",
+    ])?;
     Ok(m)
+}
+
+/// `count` and `cluster_radius`: identical motors in the mount, on a ring about the axis.
+fn parse_cluster(t: &Table) -> Result<(u32, f64), MissionError> {
+    let count = t.opt_u32("count", 1, 64)?.unwrap_or(1);
+    let radius = t.quantity_or("cluster_radius", D::Length, NONNEG, 0.0)?;
+    if count == 1 && radius > 0.0 {
+        return Err(t.error(
+            "cluster_radius",
+            radius,
+            "0 for a single motor (on the axis); a cluster_radius needs count = 2 or more",
+        ));
+    }
+    Ok((count, radius))
 }
 
 /// `ignition = { after = "<event>", delay = <time> }`, the air-start of a motor above a stage.
@@ -660,6 +684,7 @@ pub(crate) fn parse_motor(t: &Table) -> Result<MotorSpec, MissionError> {
         }
     };
     let (ignition_after, ignition_delay_s) = parse_ignition(t)?;
+    let (count, cluster_radius_m) = parse_cluster(t)?;
     let m = MotorSpec {
         file,
         position_m: t.quantity("position", D::Length, POS)?,
@@ -674,8 +699,12 @@ pub(crate) fn parse_motor(t: &Table) -> Result<MotorSpec, MissionError> {
         hybrid: None,
         ignition_after,
         ignition_delay_s,
+        count,
+        cluster_radius_m,
     };
     t.finish(&[
+        "count",
+        "cluster_radius",
         "ignition",
         "hybrid",
         "thrust_scale",

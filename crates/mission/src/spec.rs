@@ -345,6 +345,19 @@ pub struct MotorSpec {
     /// stage below it lights on the pad.
     pub ignition_after: Option<String>,
     pub ignition_delay_s: f64,
+    /// Identical motors in the mount (`count`, default 1), evenly spaced on a ring of radius
+    /// `cluster_radius` (default 0) when more than one.
+    pub count: u32,
+    pub cluster_radius_m: f64,
+}
+
+impl MotorSpec {
+    /// The diameter of one nozzle exit with the area of all the mount's (`count` of them), for the drag
+    /// build-up's power-on base drag.
+    pub fn nozzle_exit_equivalent_m(&self) -> Option<f64> {
+        self.nozzle_exit_diameter_m
+            .map(|d| d * (self.count as f64).sqrt())
+    }
 }
 
 /// A mission's hybrid engine: where it was read from and the engine itself.

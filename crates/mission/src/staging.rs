@@ -10,7 +10,7 @@
 use crate::aero_build::{aero_table, aft_end, AirframeParts, AirframeSource};
 use crate::build::{build_parachutes, model_err, BuildCache};
 use crate::error::MissionError;
-use crate::motor_build::motor_curve;
+use crate::motor_build::{motor_curve, mount};
 use crate::spec::{MissionSpec, SeparationSpec, StageSpec};
 use apogee_flight::mass::MassPart;
 use apogee_flight::{Aerodynamics, Stage, Vehicle};
@@ -73,7 +73,7 @@ pub(crate) fn build_stages(
             &parts,
             drag,
             None,
-            st.motor.nozzle_exit_diameter_m,
+            st.motor.nozzle_exit_equivalent_m(),
             &drag_field,
             drag_key,
             cache,
@@ -81,17 +81,15 @@ pub(crate) fn build_stages(
         let dry = MassPart::combine(&[configs[i].unlit_part(), structure.shifted(offsets[i])]);
         let mut aero = Aerodynamics::from_shared(table);
         aero.drag_scale = r.drag_scale;
-        let mut stack = Vehicle::new(
+        let mut stack = Vehicle::with_mounts(
             dry.mass_kg,
             dry.cg_m,
             dry.inertia_axial_kgm2,
             dry.inertia_transverse_kgm2,
-            motor.clone(),
-            offsets[i] + st.motor.position_m,
+            vec![mount(&st.motor, motor.clone(), offsets[i])],
             aero,
         )
         .map_err(vehicle_err)?;
-        stack.thrust_scale = st.motor.thrust_scale;
         stack.motor_stage = Some(st.name.clone());
 
         // The stage alone, in its own frame.
@@ -101,22 +99,20 @@ pub(crate) fn build_stages(
             &[own_parts(st, 0.0)],
             &st.drag,
             None,
-            st.motor.nozzle_exit_diameter_m,
+            st.motor.nozzle_exit_equivalent_m(),
             &field,
             "drag",
             cache,
         )?;
-        let mut alone = Vehicle::new(
+        let mut alone = Vehicle::with_mounts(
             structure.mass_kg,
             structure.cg_m,
             structure.inertia_axial_kgm2,
             structure.inertia_transverse_kgm2,
-            motor,
-            st.motor.position_m,
+            vec![mount(&st.motor, motor, 0.0)],
             Aerodynamics::from_shared(table),
         )
         .map_err(vehicle_err)?;
-        alone.thrust_scale = st.motor.thrust_scale;
         alone.motor_stage = Some(st.name.clone());
         let parachutes = build_parachutes(
             spec,
@@ -136,7 +132,7 @@ pub(crate) fn build_stages(
     for k in (1..=n).rev() {
         let st = &spec.stages[k - 1];
         let field = format!("stages[{}].separation", k - 1);
-        let ignition = configs[k].ignition_s;
+        let ignition = configs[k].ignition_s();
         let separation_s = match st.separation {
             SeparationSpec::AfterBurnout { delay_s } => configs[k].burnout_s() + delay_s,
             SeparationSpec::Time { time_s } => time_s,
@@ -157,13 +153,22 @@ pub(crate) fn build_stages(
             &spec.stages[k - 2].motor
         };
         let upper_ignition = separation_s + above_motor.ignition_delay_s;
-        configs[k - 1].ignition_s = upper_ignition;
+        let field_of = |i: usize| match i {
+            0 => "motor".to_string(),
+            i => format!("stages[{}].motor", i - 1),
+        };
+        let upper = configs[k - 1].clone();
+        configs[k - 1] = upper
+            .ignited_at(upper_ignition)
+            .map_err(|e| model_err(spec, &field_of(k - 1), e))?;
         let (alone, parachutes) = spent[k - 1].clone();
         stages.push(Stage {
             name: st.name.clone(),
             separation_s,
             upper: configs[k - 1].clone(),
-            spent: alone.ignited_at(ignition),
+            spent: alone
+                .ignited_at(ignition)
+                .map_err(|e| model_err(spec, &field_of(k), e))?,
             spent_offset_m: offsets[k - 1],
             spent_parachutes: parachutes,
         });

@@ -34,7 +34,7 @@ pub(crate) struct Guide<'a> {
 
 impl<'a> Guide<'a> {
     pub(crate) fn new(m: &'a Mission, vehicle: &'a Vehicle) -> Self {
-        let x_nozzle = vehicle.motor_position_m;
+        let x_nozzle = vehicle.aft_nozzle_m();
         Guide {
             vehicle,
             ascent: Ascent::of(m, vehicle),
