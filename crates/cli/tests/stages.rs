@@ -45,9 +45,11 @@ fn the_example_flies_both_bodies_to_the_ground() {
     let b = &f.bodies[0];
     assert_eq!(b.name, "booster");
     assert_eq!(f.summary.bodies[0].name, "booster");
-    // The spent booster's record starts at the separation and ends on the ground, below the sustainer's apogee.
-    assert_eq!(b.events[0].name, "separation");
-    assert!((b.events[0].time_s - t("booster_separation")).abs() < 1e-9);
+    // The spent booster's record holds its motor's events, then its separation, and ends on the ground, below
+    // the sustainer's apogee.
+    let names: Vec<&str> = b.events.iter().map(|e| e.name.as_str()).collect();
+    assert_eq!(names[..3], ["booster_ignition", "booster_burnout", "separation"]);
+    assert!((b.events[2].time_s - t("booster_separation")).abs() < 1e-9);
     let landing = b.events.iter().find(|e| e.name == "landing").unwrap();
     assert!(landing.altitude_agl_m.abs() < 1e-6);
     assert!(b.summary.apogee.altitude_agl_m < f.summary.apogee.altitude_agl_m);
@@ -300,7 +302,7 @@ fn fly_writes_each_bodys_files() {
     );
     let events = std::fs::read_to_string(dir.join("events-booster.csv")).unwrap();
     assert!(
-        events.lines().nth(1).unwrap().starts_with("separation,"),
+        events.lines().nth(3).unwrap().starts_with("separation,"),
         "{events}"
     );
     let rows = std::fs::read_to_string(dir.join("trajectory-booster.csv")).unwrap();

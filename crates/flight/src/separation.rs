@@ -98,6 +98,18 @@ impl<'a> Body<'a> {
             h_next: 0.0,
             diag: self.diag,
         };
+        // The stage's motor events so far are its own history too (its recovery may count from its burnout).
+        let own = [
+            stage.spent.motor_event("ignition"),
+            stage.spent.motor_event("burnout"),
+        ];
+        spent.rec.events.extend(
+            self.rec
+                .events
+                .iter()
+                .filter(|e| own.contains(&e.name))
+                .cloned(),
+        );
         spent.rec.event("separation", t, &rs, &vs);
         self.released.push(spent);
         self.vehicle = &stage.upper;
