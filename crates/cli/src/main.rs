@@ -126,6 +126,14 @@ enum Command {
         /// The mission file to write.
         #[arg(long, short)]
         out: PathBuf,
+        /// A folder of thrust curves (.eng, .rse; OpenRocket's motor database or a plain folder): each motor
+        /// the design names is found there by its OpenRocket motor digest (else its designation).
+        #[arg(long)]
+        motors: Option<PathBuf>,
+        /// The simulation (or motor configuration) to reproduce, by name; default: the design's default
+        /// configuration.
+        #[arg(long)]
+        config: Option<String>,
     },
     /// Fire a hybrid engine file (N2O tank, injector, fuel grain, chamber, nozzle) and write engine.csv (every
     /// time series), summary.json and plots.
@@ -258,7 +266,12 @@ fn run() -> Result<()> {
             out,
             reference,
         } => checkcase::checkcase(case, out, reference),
-        Command::Import { design, out } => import::import(design, out),
+        Command::Import {
+            design,
+            out,
+            motors,
+            config,
+        } => import::import(design, out, motors, config),
         Command::Mc {
             mission,
             flights,

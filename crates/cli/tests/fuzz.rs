@@ -262,6 +262,48 @@ fn fuzz_rse_reader() {
     );
 }
 
+/// OpenRocket's motor digest over .eng and .rse bytes (the readers of `apogee import --motors`): an error or
+/// digests of 32 lowercase hexadecimal digits, never a panic.
+#[test]
+fn fuzz_motor_digest() {
+    let rse = br#"<engine-database><engine-list><engine code="J400" mfg="X" dia="54." len="300." initWt="1200." propWt="600." delays="P">
+<data>
+<eng-data t="0." f="0." m="600."/>
+<eng-data t="0.1" f="500." m="580."/>
+<eng-data t="2.5" f="0." m="0."/>
+</data></engine></engine-list></engine-database>
+"#;
+    campaign(
+        "motor_digest",
+        vec![
+            example("examples/first-flight/EXAMPLE-J400.eng"),
+            rse.to_vec(),
+        ],
+        |b, _| {
+            let hex = |ds: Vec<apogee_propulsion::digest::MotorDigest>| -> Result<(), String> {
+                for d in ds {
+                    if d.digest.len() != 32
+                        || !d
+                            .digest
+                            .chars()
+                            .all(|c| c.is_ascii_hexdigit() && !c.is_ascii_uppercase())
+                    {
+                        return Err(format!(
+                            "a digest that is not 32 lowercase hex digits: {:?}",
+                            d.digest
+                        ));
+                    }
+                }
+                Ok(())
+            };
+            let eng = apogee_propulsion::digest::digest_rasp(b, "fuzz.eng");
+            let rse = apogee_propulsion::digest::digest_rocksim(b, "fuzz.rse");
+            eng.map_or(Ok(()), hex)?;
+            rse.map_or(Ok(()), hex)
+        },
+    );
+}
+
 #[test]
 fn fuzz_thrust_csv_reader() {
     let seed = b"time (s),thrust (N)\n0,0\n0.05,480\n0.5,420\n1.8,380\n2.4,0\n";

@@ -66,11 +66,17 @@ fn imported_example_design_flies_like_the_example_mission() {
         "{text}"
     );
     // What the .ork carries over exactly: mission.toml's airframe mass and centre of mass, its rail buttons
-    // (30 and 46 in), its parachutes' C_D S, the motor's place and its thrust-curve file; drag is estimated.
+    // (30 and 46 in, named in the rail's note: OpenRocket guides the rocket along its rod's whole length, so the
+    // buttons are written at the nozzle exit), its parachutes' C_D S, the motor's place and its thrust-curve
+    // file; drag is estimated.
+    assert!(
+        text.contains("rail buttons are at 0.762, 1.1684 m"),
+        "{text}"
+    );
     for line in [
         "mass = 2.35",
         "center_of_mass = 0.8382",
-        "buttons = [0.762, 1.1684]",
+        "buttons = [1.3716, 1.3716]",
         "cd_s = \"0.35 m^2\"",
         "cd_s = \"2.6 m^2\"",
         "file = \"EXAMPLE-J400.eng\"",

@@ -48,7 +48,10 @@ fn the_example_flies_both_bodies_to_the_ground() {
     // The spent booster's record holds its motor's events, then its separation, and ends on the ground, below
     // the sustainer's apogee.
     let names: Vec<&str> = b.events.iter().map(|e| e.name.as_str()).collect();
-    assert_eq!(names[..3], ["booster_ignition", "booster_burnout", "separation"]);
+    assert_eq!(
+        names[..3],
+        ["booster_ignition", "booster_burnout", "separation"]
+    );
     assert!((b.events[2].time_s - t("booster_separation")).abs() < 1e-9);
     let landing = b.events.iter().find(|e| e.name == "landing").unwrap();
     assert!(landing.altitude_agl_m.abs() < 1e-6);

@@ -175,13 +175,9 @@ fn val_psas_designs_import() {
         assert!(!spec.rocket.fins.is_empty());
         assert!(!spec.parachutes.is_empty());
         assert!(imp.notes.iter().any(|n| n.contains("placeholder")));
-        let end = spec
-            .rocket
-            .body_tubes
-            .iter()
-            .map(|t| t.position_m + t.length_m)
-            .fold(0.0, f64::max);
-        assert!(spec.motor.position_m > 0.0 && spec.rail.buttons_m[1] <= end + 1e-9);
+        // OpenRocket guides a rocket along its rod's whole length: both buttons at the nozzle exit.
+        assert!(spec.motor.position_m > 0.0);
+        assert_eq!(spec.rail.buttons_m, [spec.motor.position_m; 2]);
     }
 }
 

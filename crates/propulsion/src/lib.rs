@@ -12,6 +12,8 @@
 //!   [`MotorCurve::from_tables`] from time tables (a simulated hybrid engine reduces to it).
 //!   [`MotorCurve::state`] gives a [`MotorState`] at any time.
 //! - Motor classification ([`impulse_class`], [`MotorCurve::classification`]).
+//! - OpenRocket's motor digest of a thrust-curve file ([`openrocket_digest`]) and the choice of
+//!   a design's motor file from a folder by that digest ([`find_motor`]).
 //!
 //! Units are SI throughout. Positions on the motor are measured from the nozzle exit toward
 //! the nose; time is seconds from ignition.
@@ -31,22 +33,26 @@
 
 pub mod classification;
 pub mod csv_curve;
+pub mod digest;
 pub mod eng;
 pub mod error;
 pub mod grain;
 pub mod hybrid;
 mod interp;
 pub mod motor;
+pub mod motor_library;
 pub mod read;
 pub mod rse;
 pub mod thrust;
 
 pub use classification::{designation, impulse_class, Designation};
 pub use csv_curve::parse_thrust_csv;
+pub use digest::{openrocket_digest, MotorDigest};
 pub use eng::{parse_eng, EngineFile};
 pub use error::PropulsionError;
 pub use grain::GrainModel;
 pub use motor::{DryMass, MotorCurve, MotorState, SEA_LEVEL_PRESSURE_PA};
+pub use motor_library::{find_motor, ChoiceRule, MotorChoice, MotorLibrary};
 pub use read::{read_engine_file, ACCEPTED_EXTENSIONS};
 pub use rse::parse_rse;
 pub use thrust::ThrustCurve;

@@ -29,6 +29,9 @@ pub(crate) fn run(
     body.rec.grid = OutputGrid::after(t, 1.0 / m.options.descent_output_rate_hz);
     loop {
         if body.separation_due(t) {
+            // A burnout at the separation's instant is the stack's (recorded before the vehicle changes).
+            let (r, v) = position_velocity(&y);
+            body.burn_out_if_due(t, &r, &v);
             // A stage still attached after apogee: it separates in place (both bodies are point masses here).
             record_row(body, &descent, t, &y);
             let (r, v) = position_velocity(&y);

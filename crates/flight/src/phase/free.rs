@@ -27,6 +27,11 @@ pub(crate) fn run(
     let mut ascent = Ascent::of(m, body.vehicle);
     let next = loop {
         if body.separation_due(t) {
+            // A burnout at the separation's instant is the stack's (recorded before the vehicle changes).
+            let (r, v) = position_velocity(&y);
+            if body.burn_out_if_due(t, &r, &v) {
+                body.chutes.resolve_after(body.parachutes, &body.rec);
+            }
             // The stack's last row, then the body flies on as the vehicle above the stage.
             record_row(body, &ascent, t, &y, false);
             let (r, v) = position_velocity(&y);

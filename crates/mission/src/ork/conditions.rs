@@ -72,12 +72,15 @@ pub(crate) fn write_site(s: &mut String, cond: Option<Node>, notes: &mut Vec<Str
     }
 }
 
+/// `[rail]`: OpenRocket's launch rod. OpenRocket guides the rocket until it has travelled the rod's length,
+/// whatever its lugs or buttons, so both buttons are written at the nozzle exit `nozzle` (the aftmost): the
+/// rocket then leaves the rail after travelling its length, as in OpenRocket. The design's own buttons or lugs
+/// are named in a note.
 pub(crate) fn write_rail(
     s: &mut String,
     cond: Option<Node>,
     d: &Design,
-    cg: f64,
-    body_end: f64,
+    nozzle: f64,
     notes: &mut Vec<String>,
 ) {
     let g = |tag: &str| cond.and_then(|c| num(c, tag));
@@ -89,37 +92,29 @@ pub(crate) fn write_rail(
             "rail: no launch rod length in the file; 1 m (OpenRocket's default) written".into(),
         );
     }
+    if angle.abs() > 1e-9
+        && cond.and_then(|c| super::xml::text(c, "launchintowind")) == Some("true")
+    {
+        notes.push("rail: OpenRocket's launch into the wind is not carried over; the rod's own direction is written".into());
+    }
     let mut b = d.buttons.clone();
     b.sort_by(f64::total_cmp);
-    let buttons = if b.len() >= 2 {
-        notes.push(format!(
-            "rail buttons: {} in the file; the foremost and aftmost written",
-            b.len()
-        ));
-        [b[0], b[b.len() - 1]]
+    let guides = if b.is_empty() && d.lugs.is_empty() {
+        "the design has no rail buttons or launch lugs".to_string()
+    } else if !b.is_empty() {
+        format!(
+            "the design's {} rail buttons are at {} m",
+            b.len(),
+            b.iter().map(|x| f(*x)).collect::<Vec<_>>().join(", ")
+        )
     } else {
-        let mut lugs = d.lugs.clone();
-        lugs.sort_by(|a, b| a.0.total_cmp(&b.0));
-        match lugs.len() {
-            0 => {
-                notes.push("rail: no rail buttons or launch lugs in the file; buttons placed at the centre of mass and 5 cm ahead of the aft end".into());
-                [cg.min(body_end - 0.05).max(0.0), (body_end - 0.05).max(0.0)]
-            }
-            1 => {
-                notes.push(
-                    "rail: one launch lug; its fore and aft ends written as the buttons".into(),
-                );
-                [lugs[0].0, lugs[0].1]
-            }
-            n => {
-                notes.push(format!("rail: {n} launch lugs; the centres of the foremost and aftmost written as the buttons (positions {:.4} and {:.4} m)", (lugs[0].0 + lugs[0].1) / 2.0, (lugs[n - 1].0 + lugs[n - 1].1) / 2.0));
-                [
-                    (lugs[0].0 + lugs[0].1) / 2.0,
-                    (lugs[n - 1].0 + lugs[n - 1].1) / 2.0,
-                ]
-            }
-        }
+        format!(
+            "the design's {} launch lugs are at {} m",
+            d.lugs.len(),
+            d.lugs.iter().map(|l| f(l.0)).collect::<Vec<_>>().join(", ")
+        )
     };
+    notes.push(format!("rail: OpenRocket guides the rocket until it has travelled the rod's length; both buttons written at the nozzle exit ({} m) so that the rail exit is the same ({guides})", f(nozzle)));
     let _ = writeln!(s, "[rail]");
     // OpenRocket's launch rod angle is from the vertical; the mission's elevation is above the horizon.
     let _ = writeln!(
@@ -129,5 +124,5 @@ pub(crate) fn write_rail(
         f((90.0 - angle).clamp(1.0, 90.0)),
         f(dir)
     );
-    let _ = writeln!(s, "buttons = [{}, {}]\n", f(buttons[0]), f(buttons[1]));
+    let _ = writeln!(s, "buttons = [{}, {}]\n", f(nozzle), f(nozzle));
 }

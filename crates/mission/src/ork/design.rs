@@ -9,6 +9,8 @@ use super::xml::{child, density, flag, fore_end, is_auto, name, num, placement, 
 /// An airframe part on the axis.
 #[derive(Debug, Clone)]
 pub(crate) struct Part {
+    /// The stage it belongs to (0: the top stage).
+    pub stage: usize,
     pub kind: &'static str,
     pub name: String,
     pub top: f64,
@@ -20,6 +22,8 @@ pub(crate) struct Part {
     pub thickness: f64,
     pub density: f64,
     pub filled: bool,
+    /// OpenRocket's surface finish (`normal`, `smooth`, `rough`, ...).
+    pub finish: String,
     /// Aft and fore shoulders: (length, radius, thickness).
     pub aft_shoulder: Option<(f64, f64, f64)>,
     pub fore_shoulder: Option<(f64, f64, f64)>,
@@ -28,6 +32,10 @@ pub(crate) struct Part {
 /// A fin set as a trapezoid.
 #[derive(Debug, Clone, PartialEq)]
 pub(crate) struct Fins {
+    pub stage: usize,
+    /// OpenRocket's fin cross-section (`square`, `rounded`, `airfoil`).
+    pub profile: String,
+    pub finish: String,
     pub name: String,
     pub count: u32,
     pub root: f64,
@@ -42,6 +50,7 @@ pub(crate) struct Fins {
 /// A parachute or streamer.
 #[derive(Debug, Clone)]
 pub(crate) struct Recovery {
+    pub stage: usize,
     pub name: String,
     pub cd: Option<f64>,
     pub area: f64,
@@ -49,6 +58,19 @@ pub(crate) struct Recovery {
     pub altitude: f64,
     pub delay: f64,
     pub streamer: bool,
+    /// Per motor configuration (`<deploymentconfiguration configid>`): (configuration, event, altitude, delay).
+    pub configs: Vec<(String, String, f64, f64)>,
+}
+
+impl Recovery {
+    /// The deployment (event, altitude, delay) in configuration `cfg`: its own entry, else the default.
+    pub(crate) fn deployment(&self, cfg: Option<&str>) -> (String, f64, f64) {
+        self.configs
+            .iter()
+            .find(|c| Some(c.0.as_str()) == cfg)
+            .map(|c| (c.1.clone(), c.2, c.3))
+            .unwrap_or_else(|| (self.event.clone(), self.altitude, self.delay))
+    }
 }
 
 /// A motor named in a mount.
@@ -62,6 +84,18 @@ pub(crate) struct Motor {
     /// Nozzle exit from the nose tip: the mount's aft end plus its overhang.
     pub aft: f64,
     pub configid: Option<String>,
+    pub stage: usize,
+    /// The ignition (`<ignitionconfiguration>` of its configuration, else the mount's): event and delay.
+    pub ignition_event: String,
+    pub ignition_delay: f64,
+    /// The mount's cluster: its motor count, and the root-mean-square distance of the motors' axes from the
+    /// rocket's (OpenRocket's cluster points, the closest a tube diameter times the cluster scale apart).
+    pub cluster_count: u32,
+    pub cluster_radius: f64,
+    pub cluster_name: String,
+    /// An identifier of the mount, to tell several mounts apart.
+    pub mount: usize,
+    pub digest: Option<String>,
 }
 
 /// Everything read from the rocket tree.
@@ -78,13 +112,37 @@ pub(crate) struct Design {
     pub motors: Vec<Motor>,
     pub recovery: Vec<Recovery>,
     pub mass: Vec<MassElem>,
+    /// The stage of each element of `mass`.
+    pub mass_stage: Vec<usize>,
     pub stages: usize,
+    /// Each stage's name and its fore end from the nose tip.
+    pub stage_names: Vec<String>,
+    pub stage_tops: Vec<f64>,
+    /// Each stage's separation: its default (event, delay) and its per-configuration ones (configuration,
+    /// event, delay).
+    pub separations: Vec<((String, f64), Vec<(String, String, f64)>)>,
+    /// The stage whose components are being read.
+    current_stage: usize,
+    mounts: usize,
     pub notes: Vec<String>,
+}
+
+impl Design {
+    /// The mass elements of stage `k`.
+    pub(crate) fn stage_mass(&self, k: usize) -> Vec<MassElem> {
+        self.mass
+            .iter()
+            .zip(&self.mass_stage)
+            .filter(|(_, &s)| s == k)
+            .map(|(e, _)| *e)
+            .collect()
+    }
 }
 
 struct Inner<'a, 'i> {
     node: Node<'a, 'i>,
     part: usize,
+    stage: usize,
 }
 
 /// Reads the `<rocket>` element.
@@ -92,9 +150,36 @@ pub(crate) fn read(rocket: Node) -> Design {
     let mut d = Design::default();
     let mut inner = Vec::new();
     let mut x = 0.0;
-    for stage in elements(rocket).filter(|s| s.tag_name().name() == "stage") {
+    let stage_nodes: Vec<Node> = elements(rocket)
+        .filter(|s| s.tag_name().name() == "stage")
+        .collect();
+    for (k, stage) in stage_nodes.iter().enumerate() {
         d.stages += 1;
-        for c in elements(stage) {
+        d.stage_names.push(name(*stage));
+        d.stage_tops.push(x);
+        let configs = stage
+            .children()
+            .filter(|c| c.is_element() && c.tag_name().name() == "separationconfiguration")
+            .filter_map(|c| {
+                Some((
+                    c.attribute("configid")?.to_string(),
+                    text(c, "separationevent")
+                        .unwrap_or("ejection")
+                        .to_ascii_lowercase(),
+                    num(c, "separationdelay").unwrap_or(0.0),
+                ))
+            })
+            .collect();
+        d.separations.push((
+            (
+                text(*stage, "separationevent")
+                    .unwrap_or("ejection")
+                    .to_ascii_lowercase(),
+                num(*stage, "separationdelay").unwrap_or(0.0),
+            ),
+            configs,
+        ));
+        for c in elements(*stage) {
             let tag = c.tag_name().name();
             if !matches!(tag, "nosecone" | "bodytube" | "transition") {
                 d.notes.push(format!(
@@ -106,17 +191,20 @@ pub(crate) fn read(rocket: Node) -> Design {
             let len = num(c, "length").unwrap_or(0.0);
             let (method, off) = placement(c, "after");
             let top = fore_end(&method, off, len, 0.0, 0.0, x);
-            let part = read_part(c, tag, top, len);
+            let mut part = read_part(c, tag, top, len);
+            part.stage = k;
             x = top + len;
             d.parts.push(part);
             inner.push(Inner {
                 node: c,
                 part: d.parts.len() - 1,
+                stage: k,
             });
         }
     }
     resolve_radii(&mut d.parts);
     for i in inner {
+        d.current_stage = i.stage;
         let p = d.parts[i.part].clone();
         let own = part_mass(&p);
         let inner_r = p.aft_r.unwrap_or(0.0).max(p.fore_r.unwrap_or(0.0)) - p.thickness;
@@ -130,7 +218,65 @@ pub(crate) fn read(rocket: Node) -> Design {
         );
         mount(&mut d, i.node, p.top, p.len);
         let elems = apply_overrides(i.node, p.top, own, kids, p.aft_r.unwrap_or(0.0), p.len);
+        d.mass_stage
+            .extend(std::iter::repeat_n(i.stage, elems.len()));
         d.mass.extend(elems);
+    }
+    // Stage-level overrides (a stage's mass and centre of mass with everything in it).
+    for (k, stage) in stage_nodes.iter().enumerate() {
+        if num(*stage, "overridemass").is_none() && num(*stage, "overridecg").is_none() {
+            continue;
+        }
+        let elems = d.stage_mass(k);
+        let top = d.stage_tops[k];
+        let end = d.stage_tops.get(k + 1).copied().unwrap_or(x);
+        let r = d
+            .parts
+            .iter()
+            .filter(|p| p.stage == k)
+            .filter_map(|p| p.aft_r)
+            .fold(0.0, f64::max);
+        // The stage's override covers its components (OpenRocket's stage overrides are always of the whole
+        // stage).
+        let stage_override = |c: Node| {
+            let om = num(c, "overridemass").filter(|m| *m >= 0.0);
+            let ocg = num(c, "overridecg").map(|v| top + v);
+            (om, ocg)
+        };
+        let (om, ocg) = stage_override(*stage);
+        let (m, xc) = shapes::combine(&elems);
+        let (ia, it) = shapes::inertias(&elems);
+        let (ka2, kt2) = if m > 0.0 {
+            (ia / m, it / m)
+        } else {
+            (r * r, r * r / 2.0 + (end - top).powi(2) / 12.0)
+        };
+        let merged = MassElem {
+            m: om.unwrap_or(m),
+            x: ocg.unwrap_or(xc),
+            ka2,
+            kt2,
+        };
+        let keep: Vec<(MassElem, usize)> = d
+            .mass
+            .iter()
+            .zip(&d.mass_stage)
+            .filter(|(_, &s)| s != k)
+            .map(|(e, &s)| (*e, s))
+            .chain(std::iter::once((merged, k)))
+            .collect();
+        d.mass = keep.iter().map(|p| p.0).collect();
+        d.mass_stage = keep.iter().map(|p| p.1).collect();
+        d.notes.push(format!(
+            "stage {:?}: its mass override ({} kg{}) replaces its components' masses",
+            d.stage_names[k],
+            super::emit::f(merged.m),
+            if ocg.is_some() {
+                ", with its centre of mass"
+            } else {
+                ""
+            }
+        ));
     }
     d
 }
@@ -157,6 +303,7 @@ fn read_part(c: Node, tag: &str, top: f64, len: f64) -> Part {
     let shape_name = text(c, "shape").unwrap_or("conical").to_string();
     let param = num(c, "shapeparameter").unwrap_or(if shape_name == "ogive" { 1.0 } else { 0.0 });
     Part {
+        stage: 0,
         kind: match tag {
             "nosecone" => "nose",
             "bodytube" => "tube",
@@ -173,7 +320,9 @@ fn read_part(c: Node, tag: &str, top: f64, len: f64) -> Part {
         shape_name,
         thickness: num(c, "thickness").unwrap_or(0.0),
         density: density(c, "material").unwrap_or(0.0),
-        filled: flag(c, "filled"),
+        // `<filled>true</filled>`, or `<thickness>filled</thickness>` (OpenRocket 23.09 and later).
+        filled: flag(c, "filled") || text(c, "thickness") == Some("filled"),
+        finish: text(c, "finish").unwrap_or("normal").to_string(),
         aft_shoulder: shoulder(c, "aft"),
         fore_shoulder: shoulder(c, "fore"),
     }
@@ -216,6 +365,20 @@ fn part_mass(p: &Part) -> Vec<MassElem> {
             p.len,
             p.top,
         )),
+        _ if p.filled => {
+            // A filled nose or transition: the solid of revolution of its profile.
+            let (len, shape) = (p.len, p.shape.unwrap_or(Shape::Conical));
+            let profile = |x: f64| {
+                if p.kind == "nose" {
+                    shape.radius(x, len, ra)
+                } else if rf <= ra {
+                    rf + shape.radius(x, len, ra - rf)
+                } else {
+                    ra + shape.radius(len - x, len, rf - ra)
+                }
+            };
+            v.push(shapes::solid_of_revolution(p.density, len, p.top, profile));
+        }
         _ => {
             let (len, shape) = (p.len, p.shape.unwrap_or(Shape::Conical));
             let profile = |x: f64| {
@@ -290,16 +453,36 @@ fn apply_overrides(
 }
 
 /// A motor mount (`<motormount>` inside a body tube or inner tube): its motors, placed with their nozzle at the
-/// mount's aft end plus the overhang.
+/// mount's aft end plus the overhang, each with its configuration's ignition and the mount's cluster.
 fn mount(d: &mut Design, c: Node, top: f64, len: f64) {
     let Some(mm) = child(c, "motormount") else {
         return;
     };
+    d.mounts += 1;
     let aft = top + len + num(mm, "overhang").unwrap_or(0.0);
+    let default_event = text(mm, "ignitionevent")
+        .unwrap_or("automatic")
+        .to_ascii_lowercase();
+    let default_delay = num(mm, "ignitiondelay").unwrap_or(0.0);
+    let (cluster_name, cluster_count, cluster_radius) = cluster(c);
     for m in mm
         .children()
         .filter(|m| m.is_element() && m.tag_name().name() == "motor")
     {
+        let configid = m.attribute("configid").map(str::to_string);
+        let ignition = mm
+            .children()
+            .filter(|i| i.is_element() && i.tag_name().name() == "ignitionconfiguration")
+            .find(|i| i.attribute("configid") == configid.as_deref());
+        let (ignition_event, ignition_delay) = match ignition {
+            Some(i) => (
+                text(i, "ignitionevent")
+                    .unwrap_or(&default_event)
+                    .to_ascii_lowercase(),
+                num(i, "ignitiondelay").unwrap_or(default_delay),
+            ),
+            None => (default_event.clone(), default_delay),
+        };
         d.motors.push(Motor {
             designation: text(m, "designation").unwrap_or("motor").to_string(),
             manufacturer: text(m, "manufacturer").unwrap_or("").to_string(),
@@ -307,9 +490,49 @@ fn mount(d: &mut Design, c: Node, top: f64, len: f64) {
             length: num(m, "length").unwrap_or(0.0),
             delay: num(m, "delay"),
             aft,
-            configid: m.attribute("configid").map(str::to_string),
+            configid,
+            stage: d.current_stage,
+            ignition_event,
+            ignition_delay,
+            cluster_count,
+            cluster_radius,
+            cluster_name: cluster_name.clone(),
+            mount: d.mounts,
+            digest: text(m, "digest").map(str::to_string),
         });
     }
+}
+
+/// OpenRocket's cluster of an inner tube (`<clusterconfiguration>`, `<clusterscale>`): its name, motor count
+/// and the root-mean-square radius of the motors' axes. The configurations' points are OpenRocket's
+/// (ClusterConfiguration: unit distance between the closest tubes), scaled by the tube's outer diameter times
+/// the cluster scale.
+fn cluster(c: Node) -> (String, u32, f64) {
+    let cfg = text(c, "clusterconfiguration").unwrap_or("single");
+    let s3 = 3f64.sqrt();
+    let s2 = 2f64.sqrt();
+    let r5 = 1.0 / (2.0 * (std::f64::consts::PI / 5.0).sin());
+    let ring = |n: usize, r: f64| -> Vec<f64> { vec![r; n] };
+    // Distances of the points from the centre.
+    let radii: Vec<f64> = match cfg {
+        "double" => vec![0.5, 0.5],
+        "3-row" => vec![1.0, 0.0, 1.0],
+        "4-row" => vec![1.5, 0.5, 0.5, 1.5],
+        "3-ring" => ring(3, 1.0 / s3),
+        "4-ring" => ring(4, 1.0 / s2),
+        "5-ring" => ring(5, r5),
+        "6-ring" => ring(6, 1.0),
+        "3-star" => vec![0.0, 1.0, 1.0, 1.0],
+        "4-star" => vec![0.0, 1.0, 1.0, 1.0, 1.0],
+        "5-star" => vec![0.0, 1.0, 1.0, 1.0, 1.0, 1.0],
+        "6-star" => vec![0.0, 1.0, 1.0, 1.0, 1.0, 1.0, 1.0],
+        _ => vec![0.0],
+    };
+    let separation =
+        2.0 * num(c, "outerradius").unwrap_or(0.0) * num(c, "clusterscale").unwrap_or(1.0);
+    let n = radii.len();
+    let rms = (radii.iter().map(|r| r * r).sum::<f64>() / n as f64).sqrt() * separation;
+    (cfg.to_string(), n as u32, if n > 1 { rms } else { 0.0 })
 }
 
 /// The inner components of a parent whose fore end is at `top`, of length `len`, inner radius `inner_r` and
@@ -421,7 +644,23 @@ fn read_children(
                 let lines = num(c, "linecount").unwrap_or(0.0)
                     * num(c, "linelength").unwrap_or(0.0)
                     * density(c, "linematerial").unwrap_or(0.0);
+                let configs = c
+                    .children()
+                    .filter(|k| k.is_element() && k.tag_name().name() == "deploymentconfiguration")
+                    .filter_map(|k| {
+                        Some((
+                            k.attribute("configid")?.to_string(),
+                            text(k, "deployevent")
+                                .unwrap_or("ejection")
+                                .to_ascii_lowercase(),
+                            num(k, "deployaltitude").unwrap_or(0.0),
+                            num(k, "deploydelay").unwrap_or(0.0),
+                        ))
+                    })
+                    .collect();
                 d.recovery.push(Recovery {
+                    stage: d.current_stage,
+                    configs,
                     name: nm.clone(),
                     cd: num(c, "cd"),
                     area,
@@ -447,7 +686,8 @@ fn read_children(
                 Vec::new(),
             ),
             "trapezoidfinset" | "ellipticalfinset" | "freeformfinset" => {
-                let f = super::fins::fin_set(d, c, tag, ctop);
+                let mut f = super::fins::fin_set(d, c, tag, ctop);
+                f.stage = d.current_stage;
                 // Fin mass: planform area x thickness x density per fin; centroid of the trapezoid (its
                 // chordwise and spanwise centroid, standard plane-figure formulas).
                 let area = (f.root + f.tip) / 2.0 * f.span;

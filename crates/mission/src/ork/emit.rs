@@ -4,10 +4,10 @@ use std::fmt::Write as _;
 
 use roxmltree::Node;
 
-use super::design::{Design, Motor};
+use super::design::{Design, Recovery};
 use super::shapes::{self, ogive_radius, Shape};
 use super::xml::{child, text};
-use super::OrkImport;
+use super::{ImportOptions, OrkImport};
 use crate::error::MissionError;
 
 /// OpenRocket's default parachute drag coefficient when the file says `auto` (OpenRocket's Parachute
@@ -65,6 +65,7 @@ pub(crate) fn mission(
     rocket: Node,
     mut d: Design,
     file: &str,
+    options: &ImportOptions,
 ) -> Result<OrkImport, MissionError> {
     let model = |field: &str, message: String| MissionError::Model {
         file: file.to_string(),
@@ -78,47 +79,15 @@ pub(crate) fn mission(
         .file_name()
         .map_or(file.to_string(), |n| n.to_string_lossy().into_owned());
     let _ = writeln!(s, "# Imported from the OpenRocket design {}.", q(&short));
-    let _ = writeln!(s, "# Positions are from the nose tip, positive toward the tail. See the import notes for what is approximated.");
+    let _ = writeln!(s, "# Positions are from the nose tip (a stage's from its forward end), positive toward the tail. See the import notes for what is approximated.");
     let _ = writeln!(s, "name = {}\n", q(rname));
-    if d.stages > 1 {
-        notes.push(format!("{} stages flattened into one airframe in order; staging and separation are not simulated", d.stages));
-    }
 
-    // Motor configuration and simulation conditions.
-    let default_cfg = rocket
-        .children()
-        .filter(|c| c.is_element() && c.tag_name().name() == "motorconfiguration")
-        .find(|c| c.attribute("default") == Some("true"))
-        .and_then(|c| c.attribute("configid"))
-        .map(str::to_string);
-    let sims: Vec<Node> = child(root, "simulations")
-        .into_iter()
-        .flat_map(|s| {
-            s.children()
-                .filter(|c| c.is_element() && c.tag_name().name() == "simulation")
-        })
-        .collect();
-    let sim = sims
-        .iter()
-        .find(|s| {
-            default_cfg.is_some()
-                && child(**s, "conditions").and_then(|c| text(c, "configid"))
-                    == default_cfg.as_deref()
-        })
-        .or_else(|| {
-            sims.iter()
-                .find(|s| s.attribute("status") == Some("uptodate"))
-        })
-        .or(sims.first())
-        .copied();
-    let cond = sim.and_then(|s| child(s, "conditions"));
-    if let Some(s) = sim {
-        notes.push(format!(
-            "launch conditions from the simulation {} ({} in the file)",
-            q(text(s, "name").unwrap_or("?")),
-            sims.len()
-        ));
-    }
+    // The configuration (motors, events) and the simulation whose launch conditions are used: the one asked
+    // for, else the default configuration's simulation, else the first simulation's configuration.
+    let choice = super::staged::choose_configuration(root, rocket, options, file)?;
+    notes.extend(choice.notes.iter().cloned());
+    let cfg = choice.configid.as_deref();
+    let cond = choice.simulation.and_then(|s| child(s, "conditions"));
     super::conditions::write_site(&mut s, cond, &mut notes);
 
     // Airframe.
@@ -131,7 +100,22 @@ pub(crate) fn mission(
         )
     })?;
     let body_end = parts.iter().map(|p| p.top + p.len).fold(0.0, f64::max);
-    let elems = d.mass.clone();
+    let plan = super::staged::plan(&d, cfg, &mut notes);
+    let top_stages: Vec<usize> = if plan.is_some() {
+        vec![0]
+    } else {
+        (0..d.stages.max(1)).collect()
+    };
+    if d.stages > 1 && plan.is_none() {
+        notes.push(format!("{} stages flattened into one airframe in order; staging and separation are not simulated", d.stages));
+    }
+    let elems: Vec<_> = d
+        .mass
+        .iter()
+        .zip(&d.mass_stage)
+        .filter(|(_, k)| top_stages.contains(k))
+        .map(|(e, _)| *e)
+        .collect();
     let (mass, cg) = shapes::combine(&elems);
     let (ia, it) = shapes::inertias(&elems);
     if mass.is_nan() || mass <= 0.0 {
@@ -151,12 +135,22 @@ pub(crate) fn mission(
         ));
     }
     notes.push(format!(
-        "rocket mass {mass:.4} kg and centre of mass {cg:.4} m: sum of OpenRocket's mass overrides (overridemass/overridecg, with overridesubcomponents), mass components, recovery devices (canopy area x surface density + lines) and structure from geometry x material density (tube walls; noses and transitions as thin shells over their profile; fins as flat plates)"
+        "{} mass {mass:.4} kg and centre of mass {cg:.4} m: sum of OpenRocket's mass overrides (overridemass/overridecg, with overridesubcomponents, and stage overrides), mass components, recovery devices (canopy area x surface density + lines) and structure from geometry x material density (tube walls; noses and transitions as thin shells over their profile, or solid when filled; fins as flat plates)",
+        if plan.is_some() { "top stage" } else { "rocket" }
     ));
     notes.push(format!("inertias estimated ({ia:.5}, {it:.4} kg m^2): each mass element as a hollow or solid cylinder, thin shell or flat fin plate on the axis, summed with the parallel-axis theorem; the .ork has no inertias"));
 
-    // Rail (needs the buttons) then the rocket.
-    super::conditions::write_rail(&mut s, cond, &d, cg, body_end, &mut notes);
+    // The motors of the configuration, per stage.
+    let motors = super::staged::motors_of(&d, cfg, &plan, &mut notes);
+    let top_motor = motors.first().cloned().flatten();
+    // The stack's aftmost nozzle exit, at the foot of the rail.
+    let nozzle = motors
+        .iter()
+        .flatten()
+        .map(|m| m.motor.aft)
+        .fold(f64::NEG_INFINITY, f64::max);
+    let nozzle = if nozzle.is_finite() { nozzle } else { body_end };
+    super::conditions::write_rail(&mut s, cond, &d, nozzle, &mut notes);
     let _ = writeln!(s, "[rocket]");
     let _ = writeln!(s, "mass = {}", f(mass));
     let _ = writeln!(s, "center_of_mass = {}", f(cg));
@@ -167,7 +161,18 @@ pub(crate) fn mission(
         "\n[rocket.drag]                # the .ork holds no drag data: estimated from the geometry"
     );
     let _ = writeln!(s, "estimate = true");
-    let _ = writeln!(s, "finish = \"regular_paint\"\n");
+    let top_parts_all: Vec<_> = parts
+        .iter()
+        .filter(|p| top_stages.contains(&p.stage))
+        .cloned()
+        .collect();
+    let top_fins_all: Vec<_> = d
+        .fins
+        .iter()
+        .filter(|f| top_stages.contains(&f.stage))
+        .cloned()
+        .collect();
+    let _ = writeln!(s, "{}\n", drag_options(&top_parts_all, &top_fins_all));
     for &(ro, ri, len) in &d.lug_sizes {
         if ro > 0.0 && len > 0.0 {
             let _ = writeln!(s, "[[rocket.drag.launch_lugs]]");
@@ -184,7 +189,7 @@ pub(crate) fn mission(
             let _ = writeln!(s, "height = {}\n", f(h));
         }
     }
-    notes.push("drag: OpenRocket computes it itself and the .ork holds none; written as estimate = true (apogee's drag build-up from the geometry, regular paint): replace it with a measured or RASAero curve if you have one".to_string());
+    notes.push("drag: OpenRocket computes it itself and the .ork holds none; written as estimate = true (apogee's drag build-up from the geometry, with the finish most of the components have and the fin cross-section of the largest fin set): replace it with a measured or RASAero curve if you have one".to_string());
 
     if nose.len <= 0.0 {
         return Err(model(
@@ -209,7 +214,137 @@ pub(crate) fn mission(
     );
     let _ = writeln!(s, "length = {}", f(nose.len));
     let _ = writeln!(s, "diameter = {}\n", f(2.0 * nr));
-    for p in &parts[1..] {
+    let top_parts: Vec<_> = parts[1..]
+        .iter()
+        .filter(|p| top_stages.contains(&p.stage))
+        .cloned()
+        .collect();
+    let top_fins: Vec<_> = d
+        .fins
+        .iter()
+        .filter(|f| top_stages.contains(&f.stage))
+        .cloned()
+        .collect();
+    write_airframe(&mut s, "rocket", &top_parts, &top_fins, 0.0, &mut notes);
+
+    // Motor and recovery of the top stage (of the whole rocket when flattened).
+    match &top_motor {
+        Some(m) => super::staged::write_motor(
+            &mut s,
+            "motor",
+            m,
+            0.0,
+            plan.as_ref().map(|p| &p.ignitions[0]),
+            options,
+            &mut notes,
+        ),
+        None => write_placeholder_motor(&mut s, body_end, &mut notes),
+    }
+    let top_recovery: Vec<_> = d
+        .recovery
+        .iter()
+        .filter(|r| top_stages.contains(&r.stage))
+        .cloned()
+        .collect();
+    let below = plan.as_ref().map(|_| super::staged::stage_name(&d, 1));
+    write_parachutes(
+        &mut s,
+        "parachutes",
+        &top_recovery,
+        cfg,
+        top_motor.as_ref().and_then(|m| m.motor.delay),
+        "burnout",
+        below.as_deref(),
+        &mut notes,
+    );
+    if let Some(plan) = &plan {
+        super::staged::write_stages(&mut s, &d, plan, &motors, cfg, options, &mut notes);
+    }
+    let _ = writeln!(s, "[simulation]\nintegrator = \"adaptive\"");
+    // What is written must read back: a value the mission file cannot hold (NaN, infinite) is the design's
+    // error, not a mission file that `fly` refuses later.
+    if let Err(e) = s.parse::<toml::Table>() {
+        return Err(model(
+            "rocket",
+            format!("the design gives values a mission file cannot hold ({e}); expected finite sizes and masses"),
+        ));
+    }
+    let openrocket = choice.simulation.and_then(|sim| {
+        let fd = child(sim, "flightdata")?;
+        let a = |k: &str| {
+            fd.attribute(k)
+                .and_then(|v| v.parse::<f64>().ok())
+                .unwrap_or(f64::NAN)
+        };
+        Some(super::StoredFlight {
+            simulation: text(sim, "name").unwrap_or("?").to_string(),
+            max_altitude_m: a("maxaltitude"),
+            time_to_apogee_s: a("timetoapogee"),
+            max_velocity_mps: a("maxvelocity"),
+            flight_time_s: a("flighttime"),
+            ground_hit_velocity_mps: a("groundhitvelocity"),
+        })
+    });
+    Ok(OrkImport {
+        mission_toml: s,
+        notes,
+        openrocket,
+    })
+}
+
+/// The drag build-up's options for an airframe: the surface finish most of its components have (OpenRocket's
+/// finishes: rough 500 um, unfinished 150 um, normal 60 um, smooth 20 um, polished 2 um, the same roughness
+/// heights as apogee's finishes) and the cross-section of its largest fin set (by planform area).
+pub(crate) fn drag_options(parts: &[super::design::Part], fins: &[super::design::Fins]) -> String {
+    let mut counts: Vec<(&str, usize)> = Vec::new();
+    for finish in parts
+        .iter()
+        .map(|p| p.finish.as_str())
+        .chain(fins.iter().map(|f| f.finish.as_str()))
+    {
+        match counts.iter_mut().find(|c| c.0 == finish) {
+            Some(c) => c.1 += 1,
+            None => counts.push((finish, 1)),
+        }
+    }
+    let most = counts
+        .iter()
+        .max_by_key(|c| c.1)
+        .map(|c| c.0)
+        .unwrap_or("normal");
+    let finish = match most {
+        "rough" => "rough",
+        "unfinished" => "unfinished",
+        "smooth" => "smooth_paint",
+        "polished" | "mirror" => "polished",
+        _ => "regular_paint",
+    };
+    let profile = fins
+        .iter()
+        .max_by(|a, b| {
+            let area = |f: &super::design::Fins| f.count as f64 * (f.root + f.tip) * f.span;
+            area(a).total_cmp(&area(b))
+        })
+        .map(|f| match f.profile.as_str() {
+            "rounded" => "rounded",
+            "airfoil" => "airfoil",
+            _ => "square",
+        })
+        .unwrap_or("square");
+    format!("finish = \"{finish}\"\nfin_profile = \"{profile}\"")
+}
+
+/// The body tubes, transitions and fin sets of an airframe table (`rocket` or `stages`), positions `offset`
+/// aft of the nose tip taken off.
+pub(crate) fn write_airframe(
+    s: &mut String,
+    table: &str,
+    parts: &[super::design::Part],
+    fins: &[super::design::Fins],
+    offset: f64,
+    notes: &mut Vec<String>,
+) {
+    for p in parts {
         if p.len <= 0.0 {
             notes.push(format!("{} {} has no length; left out", p.kind, q(&p.name)));
             continue;
@@ -229,11 +364,11 @@ pub(crate) fn mission(
             ));
         }
         if p.kind == "tube" {
-            let _ = writeln!(s, "[[rocket.body_tubes]]        # {}", q(&p.name));
+            let _ = writeln!(s, "[[{table}.body_tubes]]        # {}", q(&p.name));
             let _ = writeln!(
                 s,
                 "position = {}\nlength = {}\ndiameter = {}\n",
-                f(p.top),
+                f(p.top - offset),
                 f(p.len),
                 f(2.0 * ra)
             );
@@ -245,18 +380,18 @@ pub(crate) fn mission(
                     p.shape_name
                 ));
             }
-            let _ = writeln!(s, "[[rocket.transitions]]       # {}", q(&p.name));
+            let _ = writeln!(s, "[[{table}.transitions]]       # {}", q(&p.name));
             let _ = writeln!(
                 s,
                 "position = {}\nlength = {}\nfore_diameter = {}\naft_diameter = {}\n",
-                f(p.top),
+                f(p.top - offset),
                 f(p.len),
                 f(2.0 * rf),
                 f(2.0 * ra)
             );
         }
     }
-    for fs in super::fins::merge_fins(&d.fins, &mut notes) {
+    for fs in super::fins::merge_fins(fins, notes) {
         if fs.root <= 0.0 || fs.span <= 0.0 {
             notes.push(format!(
                 "fin set {} has no root chord or span; left out",
@@ -264,7 +399,16 @@ pub(crate) fn mission(
             ));
             continue;
         }
-        let _ = writeln!(s, "[[rocket.fins]]              # {}", q(&fs.name));
+        let mut position = fs.position - offset;
+        if position < 0.0 {
+            notes.push(format!(
+                "fin set {}: its leading edge is {} m ahead of its stage's forward end; written from the forward end",
+                q(&fs.name),
+                f(-position)
+            ));
+            position = 0.0;
+        }
+        let _ = writeln!(s, "[[{table}.fins]]              # {}", q(&fs.name));
         let _ = writeln!(
             s,
             "count = {}\nroot_chord = {}\ntip_chord = {}\nspan = {}\nsweep_length = {}\ncant = {}\nthickness = {}\nposition = {}\n",
@@ -275,27 +419,9 @@ pub(crate) fn mission(
             f(fs.sweep),
             f(fs.cant_deg),
             f(fs.thickness),
-            f(fs.position)
+            f(position)
         );
     }
-
-    // Motor.
-    let motor = pick_motor(&d.motors, default_cfg.as_deref(), &mut notes);
-    write_motor(&mut s, motor.as_ref(), body_end, &mut notes);
-    write_parachutes(&mut s, &d, motor.as_ref(), &mut notes);
-    let _ = writeln!(s, "[simulation]\nintegrator = \"adaptive\"");
-    // What is written must read back: a value the mission file cannot hold (NaN, infinite) is the design's
-    // error, not a mission file that `fly` refuses later.
-    if let Err(e) = s.parse::<toml::Table>() {
-        return Err(model(
-            "rocket",
-            format!("the design gives values a mission file cannot hold ({e}); expected finite sizes and masses"),
-        ));
-    }
-    Ok(OrkImport {
-        mission_toml: s,
-        notes,
-    })
 }
 
 fn write_nose_shape(
@@ -333,86 +459,42 @@ fn write_nose_shape(
     let _ = writeln!(s, "{line}");
 }
 
-fn pick_motor(motors: &[Motor], cfg: Option<&str>, notes: &mut Vec<String>) -> Option<Motor> {
-    let of_cfg: Vec<&Motor> = motors
-        .iter()
-        .filter(|m| cfg.is_some() && m.configid.as_deref() == cfg)
-        .collect();
-    let pool: Vec<&Motor> = if of_cfg.is_empty() {
-        motors.iter().collect()
-    } else {
-        of_cfg
-    };
-    let m = pool
-        .iter()
-        .copied()
-        .max_by(|a, b| a.aft.total_cmp(&b.aft))
-        .cloned();
-    if let Some(m) = &m {
-        let others: Vec<&str> = motors
-            .iter()
-            .filter(|o| o.designation != m.designation)
-            .map(|o| o.designation.as_str())
-            .collect();
-        if !others.is_empty() {
-            notes.push(format!(
-                "motor: other motors in the file not used (other configurations or mounts): {}",
-                others.join(", ")
-            ));
-        }
-    }
-    m
-}
-
-fn write_motor(s: &mut String, m: Option<&Motor>, body_end: f64, notes: &mut Vec<String>) {
-    let (file, pos, len) = match m {
-        Some(m) => {
-            notes.push(format!(
-                "motor: {} {} ({:.1} mm x {:.0} mm): supply its thrust curve as {:?} next to the mission file; its dry mass and inertias are not in the .ork: placeholders 1 g and 0 written, replace them",
-                m.manufacturer,
-                m.designation,
-                m.diameter * 1e3,
-                m.length * 1e3,
-                motor_file_name(&m.designation)
-            ));
-            (motor_file_name(&m.designation), m.aft, m.length)
-        }
-        None => {
-            notes.push("motor: no motor in the file; placeholder \"motor.eng\" at the aft end of the airframe".into());
-            ("motor.eng".to_string(), body_end, 0.0)
-        }
-    };
+/// `[motor]` when the design has no motor: a placeholder at the aft end of the airframe.
+fn write_placeholder_motor(s: &mut String, body_end: f64, notes: &mut Vec<String>) {
+    notes.push(
+        "motor: no motor in the file; placeholder \"motor.eng\" at the aft end of the airframe"
+            .into(),
+    );
     let _ = writeln!(s, "[motor]");
     let _ = writeln!(
         s,
-        "file = {}               # placeholder: supply this thrust curve",
-        q(&file)
+        "file = \"motor.eng\"               # placeholder: supply a thrust curve"
     );
+    let _ = writeln!(s, "position = {}", f(body_end.max(1e-6)));
+    let _ = writeln!(s, "dry_mass = \"0.001 kg\"\ndry_center_from_nozzle = 0.0\ndry_inertia_axial = 0.0\ndry_inertia_transverse = 0.0");
     let _ = writeln!(
         s,
-        "position = {}                # nozzle exit: aft end of the motor mount + overhang",
-        f(pos.max(1e-6))
+        "\n[motor.grain]\nmodel = \"point\"\ncenter_from_nozzle = 0.0\n"
     );
-    let _ = writeln!(
-        s,
-        "dry_mass = \"0.001 kg\"        # placeholder: the casing's mass is not in the .ork"
-    );
-    let _ = writeln!(
-        s,
-        "dry_center_from_nozzle = {}\ndry_inertia_axial = 0.0\ndry_inertia_transverse = 0.0",
-        f(len / 2.0)
-    );
-    let _ = writeln!(
-        s,
-        "\n[motor.grain]\nmodel = \"point\"\ncenter_from_nozzle = {}\n",
-        f(len / 2.0)
-    );
-    notes.push("motor grain: written as a point mass at mid-length of the motor (no grain geometry in the .ork)".into());
 }
 
-fn write_parachutes(s: &mut String, d: &Design, motor: Option<&Motor>, notes: &mut Vec<String>) {
+/// The recovery devices of one body as `[[<table>]]` (`parachutes`, `stages.parachutes`) in configuration `cfg`:
+/// an ejection charge fires `motor_delay` after the event `burnout` (the body's motor's burnout event), and a
+/// deployment at the lower stage's separation follows the event `<below>_separation`.
+#[allow(clippy::too_many_arguments)]
+pub(crate) fn write_parachutes(
+    s: &mut String,
+    table: &str,
+    recovery: &[Recovery],
+    cfg: Option<&str>,
+    motor_delay: Option<f64>,
+    burnout: &str,
+    below: Option<&str>,
+    notes: &mut Vec<String>,
+) {
     let mut used: Vec<String> = Vec::new();
-    for r in &d.recovery {
+    for r in recovery {
+        let (event, altitude, delay) = r.deployment(cfg);
         let mut nm = slug(&r.name).to_ascii_lowercase();
         let base = nm.clone();
         let mut k = 2;
@@ -433,13 +515,17 @@ fn write_parachutes(s: &mut String, d: &Design, motor: Option<&Motor>, notes: &m
             notes.push(format!("recovery {} has no area; left out", q(&r.name)));
             continue;
         }
-        let trigger = match r.event.as_str() {
+        let trigger = match event.as_str() {
             "apogee" => "\"apogee\"".to_string(),
-            "altitude" if r.altitude > 0.0 => format!("{{ altitude = {} }}", f(r.altitude)),
+            "altitude" if altitude > 0.0 => format!("{{ altitude = {} }}", f(altitude)),
             "launch" => "{ after = \"liftoff\", delay = 0.0 }".to_string(),
-            "burnout" => "{ after = \"burnout\", delay = 0.0 }".to_string(),
-            "ejection" => match motor.and_then(|m| m.delay) {
-                Some(delay) => format!("{{ after = \"burnout\", delay = {} }}", f(delay)),
+            "burnout" => format!("{{ after = \"{burnout}\", delay = 0.0 }}"),
+            "lowerstageseparation" if below.is_some() => format!(
+                "{{ after = \"{}_separation\", delay = 0.0 }}",
+                below.unwrap_or_default()
+            ),
+            "ejection" => match motor_delay {
+                Some(delay) => format!("{{ after = \"{burnout}\", delay = {} }}", f(delay)),
                 None => {
                     notes.push(format!("recovery {}: deploys at the motor's ejection charge, whose delay is not in the file; apogee used", q(&r.name)));
                     "\"apogee\"".to_string()
@@ -467,8 +553,8 @@ fn write_parachutes(s: &mut String, d: &Design, motor: Option<&Motor>, notes: &m
             ));
         }
         used.push(nm.clone());
-        let _ = writeln!(s, "[[parachutes]]               # {}", q(&r.name));
-        let _ = writeln!(s, "name = {}\ncd_s = \"{} m^2\"\ntrigger = {}\nlag = \"{} s\"           # OpenRocket's deploy delay\n", q(&nm), f(cd * r.area), trigger, f(r.delay.max(0.0)));
+        let _ = writeln!(s, "[[{table}]]               # {}", q(&r.name));
+        let _ = writeln!(s, "name = {}\ncd_s = \"{} m^2\"\ntrigger = {}\nlag = \"{} s\"           # OpenRocket's deploy delay\n", q(&nm), f(cd * r.area), trigger, f(delay.max(0.0)));
     }
 }
 

@@ -27,6 +27,13 @@ pub(crate) fn free_points(c: Node) -> Vec<(f64, f64)> {
 pub(crate) fn fin_set(d: &mut Design, c: Node, tag: &str, ctop: f64) -> Fins {
     let nm = name(c);
     let mut f = Fins {
+        stage: 0,
+        profile: super::xml::text(c, "crosssection")
+            .unwrap_or("square")
+            .to_string(),
+        finish: super::xml::text(c, "finish")
+            .unwrap_or("normal")
+            .to_string(),
         name: nm.clone(),
         count: num(c, "fincount").map_or(3, |n| n.round().clamp(1.0, 8.0) as u32),
         root: num(c, "rootchord").unwrap_or(0.0),
@@ -128,6 +135,9 @@ mod tests {
     #[test]
     fn merges_rotated_single_fins() {
         let one = Fins {
+            stage: 0,
+            profile: "square".into(),
+            finish: "normal".into(),
             name: "a".into(),
             count: 1,
             root: 0.3,

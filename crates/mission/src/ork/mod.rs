@@ -11,7 +11,9 @@ mod conditions;
 mod design;
 mod emit;
 mod fins;
+mod motors;
 mod shapes;
+mod staged;
 mod xml;
 
 use std::io::Read;
@@ -28,6 +30,31 @@ pub struct OrkImport {
     pub mission_toml: String,
     /// Everything not carried over, or approximated, one line each.
     pub notes: Vec<String>,
+    /// OpenRocket's own result for the simulation reproduced, as stored in the design (`<flightdata>`).
+    pub openrocket: Option<StoredFlight>,
+}
+
+/// OpenRocket's stored result of one simulation of the design.
+#[derive(Debug, Clone, PartialEq)]
+pub struct StoredFlight {
+    /// The simulation's name.
+    pub simulation: String,
+    pub max_altitude_m: f64,
+    pub time_to_apogee_s: f64,
+    pub max_velocity_mps: f64,
+    pub flight_time_s: f64,
+    pub ground_hit_velocity_mps: f64,
+}
+
+/// What an import is asked for beyond the design.
+#[derive(Debug, Clone, Default)]
+pub struct ImportOptions {
+    /// A folder of thrust curves (.eng, .rse; OpenRocket's motor database layout or a plain folder) in which to
+    /// find each motor the design names, by OpenRocket's motor digest.
+    pub motors_dir: Option<std::path::PathBuf>,
+    /// The simulation (or motor configuration) to reproduce, by name; default: the design's default
+    /// configuration.
+    pub config: Option<String>,
 }
 
 /// The largest .ork file, and the largest design inside its archive, read \[bytes\] (OpenRocket's designs with
@@ -39,6 +66,11 @@ pub const MAX_ORK_DEPTH: usize = 200;
 
 /// Reads an OpenRocket `.ork` file (zipped or plain XML) and writes it as a mission file.
 pub fn import_ork(path: &Path) -> Result<OrkImport, MissionError> {
+    import_ork_with(path, &ImportOptions::default())
+}
+
+/// [`import_ork`] with options: a motor folder, the configuration to reproduce.
+pub fn import_ork_with(path: &Path, options: &ImportOptions) -> Result<OrkImport, MissionError> {
     let file = path.display().to_string();
     let io = |message: String| MissionError::Io {
         file: file.clone(),
@@ -55,7 +87,7 @@ pub fn import_ork(path: &Path) -> Result<OrkImport, MissionError> {
     }
     let bytes = std::fs::read(path).map_err(|e| io(e.to_string()))?;
     let text = ork_xml(&bytes, &file)?;
-    import_xml(&text, &file)
+    import_xml_with(&text, &file, options)
 }
 
 /// The XML text of an .ork file: the `rocket.ork` entry of a zip archive (else its first `.ork` or `.xml`
@@ -112,6 +144,15 @@ fn ork_xml(bytes: &[u8], file: &str) -> Result<String, MissionError> {
 
 /// Imports the XML text of an OpenRocket document; `file` names it in errors.
 pub fn import_xml(text: &str, file: &str) -> Result<OrkImport, MissionError> {
+    import_xml_with(text, file, &ImportOptions::default())
+}
+
+/// [`import_xml`] with options.
+pub fn import_xml_with(
+    text: &str,
+    file: &str,
+    options: &ImportOptions,
+) -> Result<OrkImport, MissionError> {
     let model = |field: &str, message: String| MissionError::Model {
         file: file.to_string(),
         field: field.to_string(),
@@ -141,7 +182,7 @@ pub fn import_xml(text: &str, file: &str) -> Result<OrkImport, MissionError> {
         .ok_or_else(|| model("openrocket", "no <rocket> element".into()))?;
     checks::check_values(rocket, file)?;
     let d = design::read(rocket);
-    emit::mission(root, rocket, d, file)
+    emit::mission(root, rocket, d, file, options)
 }
 
 /// The deepest nesting of elements in XML text, from its tags: `<name` opens an element (closed at once when its
@@ -277,10 +318,19 @@ mod tests {
             "{}",
             imp.mission_toml
         );
-        // Buttons 0.2 m and 0.7 m into the tube (which starts 0.3 m from the tip).
+        // Buttons 0.2 m and 0.7 m into the tube (which starts 0.3 m from the tip), named in the rail's note; the
+        // rail's buttons are written at the nozzle exit (here the airframe's aft end, 1.3 m: no motor), so that the
+        // rocket is guided along the rod's whole length as in OpenRocket.
+        assert!(
+            imp.notes
+                .iter()
+                .any(|n| n.contains("2 rail buttons are at 0.5, 1.0 m")),
+            "{:?}",
+            imp.notes
+        );
         let b = t["rail"]["buttons"].as_array().expect("buttons");
         assert!(
-            (num(&b[0]) - 0.5).abs() < 1e-9 && (num(&b[1]) - 1.0).abs() < 1e-9,
+            (num(&b[0]) - 1.3).abs() < 1e-9 && (num(&b[1]) - 1.3).abs() < 1e-9,
             "{b:?}"
         );
         // pi/2 rad is 90 deg.
@@ -323,9 +373,17 @@ mod tests {
         // Motor: the aftmost mount (the inner tube ends at 1.9 m) + 0.02 m overhang; placeholder file name.
         assert!((num(&t["motor"]["position"]) - 1.92).abs() < 1e-9);
         assert_eq!(t["motor"]["file"].as_str(), Some("H100_W.eng"));
-        // Rail buttons: top 0.2 m into T1 (0.5 m) and 0.1 m ahead of T1's aft end (1.2 m).
+        // Rail buttons: top 0.2 m into T1 (0.5 m) and 0.1 m ahead of T1's aft end (1.2 m), in the note; the rail's
+        // buttons at the nozzle exit.
+        assert!(
+            imp.notes
+                .iter()
+                .any(|n| n.contains("2 rail buttons are at 0.5, 1.2 m")),
+            "{:?}",
+            imp.notes
+        );
         let b = t["rail"]["buttons"].as_array().expect("buttons");
-        assert!((num(&b[0]) - 0.5).abs() < 1e-9 && (num(&b[1]) - 1.2).abs() < 1e-9);
+        assert!((num(&b[0]) - 1.92).abs() < 1e-9 && (num(&b[1]) - 1.92).abs() < 1e-9);
         // Parachute: cd x pi/4 d^2; the ejection charge fires at burnout + the motor's 5 s delay.
         let p = &t["parachutes"][0];
         assert_eq!(p["name"].as_str(), Some("main_chute"));

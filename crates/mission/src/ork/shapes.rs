@@ -111,6 +111,44 @@ pub(crate) fn solid(m: f64, r: f64, len: f64, top: f64) -> MassElem {
     }
 }
 
+/// A solid of revolution of density `rho` whose radius along its length `len` (fore end at `top`) is
+/// `profile(x)` (a filled nose cone): mass = rho ∫ pi r^2 dx, by the midpoint rule over 200 slices, each a thin
+/// disc (I_axial = m r^2 / 2, I_transverse = m r^2 / 4 about its centre).
+pub(crate) fn solid_of_revolution(
+    rho: f64,
+    len: f64,
+    top: f64,
+    profile: impl Fn(f64) -> f64,
+) -> MassElem {
+    const N: usize = 200;
+    let dx = len.max(0.0) / N as f64;
+    let (mut m, mut mx, mut mr2, mut mx2) = (0.0, 0.0, 0.0, 0.0);
+    for i in 0..N {
+        let xm = (i as f64 + 0.5) * dx;
+        let r = profile(xm);
+        let dm = rho * PI * r * r * dx;
+        m += dm;
+        mx += dm * xm;
+        mr2 += dm * r * r;
+        mx2 += dm * xm * xm;
+    }
+    if m <= 0.0 {
+        return MassElem {
+            m: 0.0,
+            x: top + len / 2.0,
+            ka2: 0.0,
+            kt2: 0.0,
+        };
+    }
+    let xc = mx / m;
+    MassElem {
+        m,
+        x: top + xc,
+        ka2: mr2 / (2.0 * m),
+        kt2: mr2 / (4.0 * m) + (mx2 / m - xc * xc).max(0.0),
+    }
+}
+
 /// A thin shell of revolution of wall `t` and density `rho` whose radius along its length `len` (fore end at
 /// `top`) is `profile(x)`: mass = rho t ∫ 2 pi r ds, integrated with the midpoint rule over 200 slices, each
 /// slice a thin ring (I_axial = m r^2, I_transverse = m r^2 / 2 about its centre).
