@@ -40,6 +40,12 @@ pub fn import(
             "OpenRocket's stored result of {:?}: apogee {:.1} m at {:.2} s, max speed {:.1} m/s, flight {:.1} s",
             or.simulation, or.max_altitude_m, or.time_to_apogee_s, or.max_velocity_mps, or.flight_time_s
         );
+        for b in &or.bodies {
+            println!(
+                "  and of its body {:?}: highest {:.1} m, on the ground at {:.2} s",
+                b.name, b.max_altitude_m, b.ground_hit_time_s
+            );
+        }
     }
     if !imported.notes.is_empty() {
         println!("not carried over exactly (also written at the top of the mission file):");

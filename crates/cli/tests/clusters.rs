@@ -184,3 +184,61 @@ fn cluster_errors_name_the_field() {
     .to_string();
     assert!(e.contains("motor.count"), "{e}");
 }
+
+/// Several mounts burning in one body: two mounts of the example motor lit together fly as a cluster of two on
+/// the axis; a second mount lit 3 s later burns out 3 s after the first would, and adds to the apogee.
+#[test]
+fn further_mounts_burn_with_the_main_one() {
+    let casing = "dry_mass = \"0.41 kg\"\ndry_center_from_nozzle = \"7 in\"\ndry_inertia_axial = \"0.0001 kg m^2\"\ndry_inertia_transverse = \"0.004 kg m^2\"";
+    let mount = |delay: &str| {
+        format!(
+            "\n[[motor.mounts]]\nfile = \"EXAMPLE-J400.eng\"\nposition = \"54 in\"\nnozzle_exit_diameter = \"20 mm\"\n{casing}\nignition_delay = \"{delay}\"\n[motor.mounts.grain]\nmodel = \"point\"\ncenter_from_nozzle = \"7.5 in\"\n"
+        )
+    };
+    // The further mount's tables follow the main motor's grain table.
+    let with_mount = |delay: &str, tag: &str| {
+        let text = mission(casing, "EXAMPLE-J400.eng");
+        let at = text.find("[[parachutes]]").unwrap();
+        let text = format!("{}{}\n{}", &text[..at], mount(delay), &text[at..]);
+        common::fly(&temp_mission(tag, &text))
+    };
+    let pair = with_mount("0 s", "mounts-0");
+    let cluster = common::fly(&temp_mission(
+        "mounts-cluster",
+        &mission(&format!("count = 2\n{casing}"), "EXAMPLE-J400.eng"),
+    ));
+    let close = |x: f64, y: f64, what: &str| {
+        assert!(
+            (x - y).abs() <= 1e-7 * y.abs().max(1.0),
+            "{what}: {x} vs {y}"
+        )
+    };
+    // Same masses, thrust and nozzles at every instant; the bound is as for the cluster above.
+    close(
+        pair.summary.apogee.altitude_agl_m,
+        cluster.summary.apogee.altitude_agl_m,
+        "apogee",
+    );
+    close(
+        pair.summary.max.speed_mps,
+        cluster.summary.max.speed_mps,
+        "max speed",
+    );
+    assert_eq!(pair.summary.motor.name, "EXAMPLE-J400 + EXAMPLE-J400");
+    // A mount lit 3 s later: the motor events span both burns.
+    let late = with_mount("3 s", "mounts-3");
+    let burnout = late.event("burnout").unwrap().time_s;
+    assert!((burnout - (3.0 + 2.4)).abs() < 1e-6, "burnout {burnout}");
+    let single = common::fly(&temp_mission(
+        "mounts-none",
+        &mission(casing, "EXAMPLE-J400.eng"),
+    ));
+    let (a1, a2) = (
+        single.summary.apogee.altitude_agl_m,
+        late.summary.apogee.altitude_agl_m,
+    );
+    assert!(
+        a2 > 1.3 * a1,
+        "one motor {a1} m, a second lit 3 s later {a2} m"
+    );
+}

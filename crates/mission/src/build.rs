@@ -6,7 +6,7 @@ use crate::cache::cached;
 pub use crate::cache::BuildCache;
 use crate::error::MissionError;
 use crate::geometry::check_geometry;
-use crate::motor_build::{motor_curve, mount};
+use crate::motor_build::mounts;
 use crate::spec::*;
 use apogee_environment::weather::{
     parse_profile_csv, parse_wyoming_sounding, read_reanalysis, Profile,
@@ -410,8 +410,7 @@ fn build_vehicle(spec: &MissionSpec, cache: Option<&BuildCache>) -> Result<Vehic
         "drag",
         cache,
     )?;
-    let m = &spec.motor;
-    let motor = motor_curve(spec, m, "motor", cache)?;
+    let mounts = mounts(spec, &spec.motor, "motor", 0.0, cache)?;
     let mut aero = Aerodynamics::from_shared(table);
     aero.drag_scale = r.drag_scale;
     Vehicle::with_mounts(
@@ -419,7 +418,7 @@ fn build_vehicle(spec: &MissionSpec, cache: Option<&BuildCache>) -> Result<Vehic
         r.center_of_mass_m,
         r.inertia_axial_kgm2,
         r.inertia_transverse_kgm2,
-        vec![mount(m, motor, 0.0)],
+        mounts,
         aero,
     )
     .map_err(|e| model_err(spec, "motor", e))

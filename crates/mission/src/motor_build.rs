@@ -18,9 +18,30 @@ pub(crate) fn mount(m: &MotorSpec, motor: MotorCurve, offset_m: f64) -> Mount {
         position_m: offset_m + m.position_m,
         count: m.count,
         radius_m: m.cluster_radius_m,
-        ignition_s: 0.0,
+        ignition_s: m.delay_in_stage_s,
         thrust_scale: m.thrust_scale,
     }
+}
+
+/// Every mount of a motor spec (`field`: where it is, `motor`, `stages[0].motor`): its own, lit on the pad, and
+/// its further mounts, lit their `ignition_delay` later.
+pub(crate) fn mounts(
+    spec: &MissionSpec,
+    m: &MotorSpec,
+    field: &str,
+    offset_m: f64,
+    cache: Option<&BuildCache>,
+) -> Result<Vec<Mount>, MissionError> {
+    let mut out = vec![mount(m, motor_curve(spec, m, field, cache)?, offset_m)];
+    for (i, extra) in m.mounts.iter().enumerate() {
+        let field = format!("{field}.mounts[{i}]");
+        out.push(mount(
+            extra,
+            motor_curve(spec, extra, &field, cache)?,
+            offset_m,
+        ));
+    }
+    Ok(out)
 }
 
 /// A motor's curve: its thrust-curve file with the grain model, or its hybrid engine fired (shared between
@@ -110,6 +131,8 @@ fn solid_motor(
         key.ignition_delay_s = 0.0;
         key.count = 1;
         key.cluster_radius_m = 0.0;
+        key.mounts = Vec::new();
+        key.delay_in_stage_s = 0.0;
         format!("{key:?}")
     };
     cached(cache.map(|c| &c.motors), motor_key, || {

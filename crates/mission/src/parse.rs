@@ -559,7 +559,11 @@ fn parse_hybrid_motor(t: &Table) -> Result<MotorSpec, MissionError> {
         ignition_delay_s,
         count,
         cluster_radius_m,
+        mounts: Vec::new(),
+        delay_in_stage_s: 0.0,
     };
+    // Read by `parse_motor`: the further mounts, and a further mount's delay.
+    let _ = (t.raw("mounts"), t.raw("ignition_delay"));
     t.finish(&[
         "hybrid",
         "position",
@@ -567,6 +571,8 @@ fn parse_hybrid_motor(t: &Table) -> Result<MotorSpec, MissionError> {
         "ignition",
         "count",
         "cluster_radius",
+        "mounts",
+        "ignition_delay",
     ])?;
     Ok(m)
 }
@@ -601,7 +607,35 @@ fn parse_ignition(t: &Table) -> Result<(Option<String>, f64), MissionError> {
     }
 }
 
+/// `[motor]` (or a stage's): its mount, and its further mounts `[[motor.mounts]]` burning with it.
 pub(crate) fn parse_motor(t: &Table) -> Result<MotorSpec, MissionError> {
+    if t.has("ignition_delay") {
+        return Err(t.error(
+            "ignition_delay",
+            "given",
+            "ignition = { after = \"<stage>_separation\", delay = <time> } for the stage's motor; ignition_delay belongs to a further mount ([[motor.mounts]])",
+        ));
+    }
+    let mut m = parse_mount(t)?;
+    for mt in t.tables("mounts")? {
+        for key in ["mounts", "ignition"] {
+            if mt.has(key) {
+                return Err(mt.error(
+                    key,
+                    "given",
+                    "the keys of a motor without `mounts` or `ignition`: a further mount lights ignition_delay after the stage's own motor",
+                ));
+            }
+        }
+        let mut extra = parse_mount(&mt)?;
+        extra.delay_in_stage_s = mt.quantity_or("ignition_delay", D::Time, NONNEG, 0.0)?;
+        m.mounts.push(extra);
+    }
+    Ok(m)
+}
+
+/// One motor mount's keys.
+fn parse_mount(t: &Table) -> Result<MotorSpec, MissionError> {
     if t.has("hybrid") {
         return parse_hybrid_motor(t);
     }
@@ -701,8 +735,14 @@ pub(crate) fn parse_motor(t: &Table) -> Result<MotorSpec, MissionError> {
         ignition_delay_s,
         count,
         cluster_radius_m,
+        mounts: Vec::new(),
+        delay_in_stage_s: 0.0,
     };
+    // Read by `parse_motor`: the further mounts, and a further mount's delay.
+    let _ = (t.raw("mounts"), t.raw("ignition_delay"));
     t.finish(&[
+        "mounts",
+        "ignition_delay",
         "count",
         "cluster_radius",
         "ignition",

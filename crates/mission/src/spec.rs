@@ -349,14 +349,21 @@ pub struct MotorSpec {
     /// `cluster_radius` (default 0) when more than one.
     pub count: u32,
     pub cluster_radius_m: f64,
+    /// Further motor mounts of the same stage (`[[motor.mounts]]`), burning with this one.
+    pub mounts: Vec<MotorSpec>,
+    /// For a further mount: its ignition after the stage's own (`ignition_delay`, default 0).
+    pub delay_in_stage_s: f64,
 }
 
 impl MotorSpec {
     /// The diameter of one nozzle exit with the area of all the mount's (`count` of them), for the drag
     /// build-up's power-on base drag.
     pub fn nozzle_exit_equivalent_m(&self) -> Option<f64> {
-        self.nozzle_exit_diameter_m
-            .map(|d| d * (self.count as f64).sqrt())
+        let area: f64 = std::iter::once(self)
+            .chain(&self.mounts)
+            .filter_map(|m| m.nozzle_exit_diameter_m.map(|d| m.count as f64 * d * d))
+            .sum();
+        (area > 0.0).then(|| area.sqrt())
     }
 }
 

@@ -10,7 +10,7 @@
 use crate::aero_build::{aero_table, aft_end, AirframeParts, AirframeSource};
 use crate::build::{build_parachutes, model_err, BuildCache};
 use crate::error::MissionError;
-use crate::motor_build::{motor_curve, mount};
+use crate::motor_build::mounts;
 use crate::spec::{MissionSpec, SeparationSpec, StageSpec};
 use apogee_flight::mass::MassPart;
 use apogee_flight::{Aerodynamics, Stage, Vehicle};
@@ -42,7 +42,7 @@ pub(crate) fn build_stages(
     let mut spent = Vec::with_capacity(spec.stages.len());
     for (i, st) in spec.stages.iter().enumerate() {
         let field = format!("stages[{i}]");
-        let motor = motor_curve(spec, &st.motor, &format!("{field}.motor"), cache)?;
+        let motor_mounts = mounts(spec, &st.motor, &format!("{field}.motor"), 0.0, cache)?;
         let structure = MassPart {
             mass_kg: st.mass_kg,
             cg_m: st.center_of_mass_m,
@@ -86,7 +86,14 @@ pub(crate) fn build_stages(
             dry.cg_m,
             dry.inertia_axial_kgm2,
             dry.inertia_transverse_kgm2,
-            vec![mount(&st.motor, motor.clone(), offsets[i])],
+            motor_mounts
+                .iter()
+                .cloned()
+                .map(|mut m| {
+                    m.position_m += offsets[i];
+                    m
+                })
+                .collect(),
             aero,
         )
         .map_err(vehicle_err)?;
@@ -109,7 +116,7 @@ pub(crate) fn build_stages(
             structure.cg_m,
             structure.inertia_axial_kgm2,
             structure.inertia_transverse_kgm2,
-            vec![mount(&st.motor, motor, 0.0)],
+            motor_mounts,
             Aerodynamics::from_shared(table),
         )
         .map_err(vehicle_err)?;

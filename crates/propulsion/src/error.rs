@@ -36,6 +36,28 @@ pub enum PropulsionError {
         /// What would have been accepted.
         accepted: String,
     },
+    /// No motor file of a folder has the OpenRocket digest or the designation asked for
+    /// ([`crate::find_motor`]).
+    #[error(
+        "{dir}: no motor matches {wanted}: {}",
+        not_found_detail(*files_read, *skipped, *scan_truncated, nearest)
+    )]
+    MotorNotFound {
+        /// The folder searched.
+        dir: String,
+        /// The motor asked for: manufacturer and designation, then the OpenRocket digest when
+        /// one was given (e.g. `AeroTech H125W, OpenRocket digest 0123`).
+        wanted: String,
+        /// The nearest designations found, nearest first, each with its file below `dir`
+        /// (e.g. `H128W (H128_1.eng)`); empty when the folder holds no motor.
+        nearest: Vec<String>,
+        /// How many motor files were read.
+        files_read: usize,
+        /// How many `.eng` and `.rse` files (and folders) could not be used.
+        skipped: usize,
+        /// The scan stopped at [`crate::motor_library::MAX_SCANNED_ENTRIES`] entries.
+        scan_truncated: bool,
+    },
 }
 
 /// `, line N` for a line number, nothing for 0 (a problem of the whole file).
@@ -45,6 +67,38 @@ fn line_suffix(line: usize) -> String {
     } else {
         format!(", line {line}")
     }
+}
+
+/// What the search for a motor found: how many files it read and skipped, whether it stopped
+/// early, and the nearest designations (or that there was no motor at all).
+fn not_found_detail(
+    files_read: usize,
+    skipped: usize,
+    scan_truncated: bool,
+    nearest: &[String],
+) -> String {
+    let mut found = format!(
+        "no motor of the {files_read} file(s) read has this digest or designation (in its \
+         header or file name)"
+    );
+    if skipped > 0 {
+        found.push_str(&format!(" ({skipped} skipped)"));
+    }
+    if scan_truncated {
+        found.push_str(&format!(
+            " (the scan stopped after {} entries)",
+            crate::motor_library::MAX_SCANNED_ENTRIES
+        ));
+    }
+    if nearest.is_empty() {
+        found.push_str("; no .eng or .rse motor was found there");
+    } else {
+        found.push_str(&format!(
+            "; the nearest designations found: {}",
+            nearest.join(", ")
+        ));
+    }
+    found
 }
 
 impl PropulsionError {

@@ -178,28 +178,44 @@ fn no_match_lists_the_nearest_designations() {
     f.write("K550_1.eng", "K550W 54 410 0 0.9 1.5 AT\n0.1 600\n3 0\n");
     f.write("bad.eng", "this is not a motor\n");
     let err = find_motor(&f.0, "AeroTech", "H125W", Some("0123")).unwrap_err();
-    let PropulsionError::InvalidValue {
-        path_or_field,
-        value,
-        accepted,
+    let PropulsionError::MotorNotFound {
+        dir,
+        wanted,
+        nearest,
+        files_read,
+        skipped,
+        scan_truncated,
     } = &err
     else {
         panic!("{err:?}");
     };
-    assert_eq!(path_or_field, &f.0.display().to_string());
-    assert_eq!(value, "AeroTech H125W, OpenRocket digest 0123");
+    assert_eq!(dir, &f.0.display().to_string());
+    assert_eq!(wanted, "AeroTech H125W, OpenRocket digest 0123");
+    assert_eq!((*files_read, *skipped, *scan_truncated), (3, 1, false));
+    assert_eq!(nearest[0], "H128W (H128_1.eng)", "{err}");
+    let msg = err.to_string();
     assert!(
-        accepted.contains("3 file(s) read") && accepted.contains("(1 skipped)"),
-        "{err}"
+        msg.starts_with(&format!(
+            "{}: no motor matches AeroTech H125W, OpenRocket digest 0123: ",
+            f.0.display()
+        )),
+        "{msg}"
     );
-    let nearest = accepted
-        .split("the nearest designations found: ")
-        .nth(1)
-        .unwrap();
-    assert!(nearest.starts_with("H128W (H128_1.eng)"), "{err}");
+    assert!(
+        msg.contains("3 file(s) read") && msg.contains("(1 skipped)"),
+        "{msg}"
+    );
+    assert!(
+        msg.contains("the nearest designations found: H128W (H128_1.eng), "),
+        "{msg}"
+    );
 
     let empty = Folder::new("empty");
     let err = find_motor(&empty.0, "AeroTech", "H125W", None).unwrap_err();
+    assert!(
+        matches!(&err, PropulsionError::MotorNotFound { nearest, files_read: 0, .. } if nearest.is_empty()),
+        "{err:?}"
+    );
     assert!(
         err.to_string().contains("no .eng or .rse motor was found"),
         "{err}"

@@ -283,6 +283,23 @@ pub(crate) fn mission(
             max_velocity_mps: a("maxvelocity"),
             flight_time_s: a("flighttime"),
             ground_hit_velocity_mps: a("groundhitvelocity"),
+            bodies: fd
+                .children()
+                .filter(|b| b.is_element() && b.tag_name().name() == "databranch")
+                .skip(1)
+                .map(|b| super::StoredBody {
+                    name: b.attribute("name").unwrap_or("?").to_string(),
+                    max_altitude_m: b
+                        .attribute("optimumAltitude")
+                        .and_then(|v| v.parse().ok())
+                        .unwrap_or(f64::NAN),
+                    ground_hit_time_s: b
+                        .children()
+                        .filter(|e| e.is_element() && e.attribute("type") == Some("groundhit"))
+                        .find_map(|e| e.attribute("time").and_then(|v| v.parse().ok()))
+                        .unwrap_or(f64::NAN),
+                })
+                .collect(),
         })
     });
     Ok(OrkImport {

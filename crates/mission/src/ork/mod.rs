@@ -44,6 +44,17 @@ pub struct StoredFlight {
     pub max_velocity_mps: f64,
     pub flight_time_s: f64,
     pub ground_hit_velocity_mps: f64,
+    /// Each body that flew on its own after the first (the spent stages): its data branch's name, highest
+    /// altitude and ground-hit time.
+    pub bodies: Vec<StoredBody>,
+}
+
+/// A spent stage's flight as OpenRocket stored it (a `<databranch>` after the first).
+#[derive(Debug, Clone, PartialEq)]
+pub struct StoredBody {
+    pub name: String,
+    pub max_altitude_m: f64,
+    pub ground_hit_time_s: f64,
 }
 
 /// What an import is asked for beyond the design.

@@ -145,10 +145,12 @@ pub(crate) fn choose_configuration<'a, 'i>(
     })
 }
 
-/// A stage's motor in the configuration.
+/// A stage's motor in the configuration, and its further mounts lit with it (each with its delay after the
+/// main one).
 #[derive(Debug, Clone)]
 pub(crate) struct StageMotor {
     pub motor: Motor,
+    pub extras: Vec<(Motor, f64)>,
 }
 
 /// How the stages fly: for each stage, the ignition of its motor after the separation of the stage below (the
@@ -178,17 +180,18 @@ fn main_motor<'d>(motors: &[&'d Motor], bottom: bool) -> Option<&'d Motor> {
             m.ignition_event != "never"
         }
     };
+    // The earliest lit, then the aftmost.
+    let first = |a: &&Motor, b: &&Motor| {
+        b.ignition_delay
+            .total_cmp(&a.ignition_delay)
+            .then(a.aft.total_cmp(&b.aft))
+    };
     motors
         .iter()
         .copied()
         .filter(lit_first)
-        .max_by(|a, b| a.aft.total_cmp(&b.aft))
-        .or_else(|| {
-            motors
-                .iter()
-                .copied()
-                .max_by(|a, b| a.aft.total_cmp(&b.aft))
-        })
+        .max_by(first)
+        .or_else(|| motors.iter().copied().max_by(first))
 }
 
 /// The staging of the design in the configuration, when it can be flown as stages: every stage has a motor and
@@ -331,38 +334,62 @@ pub(crate) fn motors_of(
             .collect();
         let bottom = plan.is_none() || b == bodies.len() - 1;
         let chosen = main_motor(&motors, bottom).cloned();
+        let mut extras = Vec::new();
         if let Some(m) = &chosen {
-            let others: Vec<String> = motors
-                .iter()
-                .filter(|o| o.mount != m.mount)
-                .map(|o| format!("{} (lit at {})", o.designation, o.ignition_event))
-                .collect();
+            // The other mounts lit by the same event, later or at once: further mounts of the body.
+            let mut others = Vec::new();
+            for o in motors.iter().filter(|o| o.mount != m.mount) {
+                let delay = o.ignition_delay - m.ignition_delay;
+                if o.ignition_event == m.ignition_event && delay >= 0.0 {
+                    extras.push(((*o).clone(), delay));
+                } else {
+                    others.push(format!(
+                        "{} (lit at {} + {} s)",
+                        o.designation,
+                        o.ignition_event,
+                        f(o.ignition_delay)
+                    ));
+                }
+            }
+            if !extras.is_empty() {
+                notes.push(format!(
+                    "motor: {} mounts burn in one body: {} and {}",
+                    extras.len() + 1,
+                    m.designation,
+                    extras
+                        .iter()
+                        .map(|(o, d)| format!("{} lit {} s after it", o.designation, f(*d)))
+                        .collect::<Vec<_>>()
+                        .join(", ")
+                ));
+            }
             if !others.is_empty() {
                 notes.push(format!(
-                    "motor: several motor mounts in one body are not flown yet; {} flown, left out: {}",
+                    "motor: mounts lit by another event than {}'s are not flown: {}",
                     m.designation,
                     others.join(", ")
                 ));
             }
-            if m.cluster_count > 1 {
-                notes.push(format!(
-                    "motor {}: a cluster ({}) of {} motors written as count = {} on a ring of the motors' root-mean-square radius {} m",
-                    m.designation,
-                    m.cluster_name,
-                    m.cluster_count,
-                    m.cluster_count,
-                    f(m.cluster_radius)
-                ));
+            for c in std::iter::once(m).chain(extras.iter().map(|e| &e.0)) {
+                if c.cluster_count > 1 {
+                    notes.push(format!(
+                        "motor {}: a cluster ({}) of {} motors written as count = {} on a ring of the motors' root-mean-square radius {} m",
+                        c.designation,
+                        c.cluster_name,
+                        c.cluster_count,
+                        c.cluster_count,
+                        f(c.cluster_radius)
+                    ));
+                }
             }
         }
-        out.push(chosen.map(|motor| StageMotor { motor }));
+        out.push(chosen.map(|motor| StageMotor { motor, extras }));
     }
     out
 }
 
-/// `[<table>]` for a motor (`motor`, `stages.motor`), its positions `offset` aft of the nose tip taken off: its
-/// thrust curve found in the motor folder when one is given (with the casing's mass from the file's header),
-/// else a placeholder file name to supply.
+/// `[<table>]` for a body's motor (`motor`, `stages.motor`), its positions `offset` aft of the nose tip taken
+/// off, and its further mounts as `[[<table>.mounts]]`.
 pub(crate) fn write_motor(
     s: &mut String,
     table: &str,
@@ -372,7 +399,34 @@ pub(crate) fn write_motor(
     options: &ImportOptions,
     notes: &mut Vec<String>,
 ) {
-    let m = &m.motor;
+    let _ = writeln!(s, "[{table}]");
+    let length = write_mount(s, &m.motor, offset, options, notes);
+    if let Some(Some((after, delay))) = ignition {
+        let _ = writeln!(
+            s,
+            "ignition = {{ after = {}, delay = \"{} s\" }}",
+            q(after),
+            f(*delay)
+        );
+    }
+    write_grain(s, table, length);
+    for (extra, delay) in &m.extras {
+        let _ = writeln!(s, "[[{table}.mounts]]");
+        let length = write_mount(s, extra, offset, options, notes);
+        let _ = writeln!(s, "ignition_delay = \"{} s\"", f(*delay));
+        write_grain(s, &format!("{table}.mounts"), length);
+    }
+}
+
+/// The keys of one mount: its thrust curve found in the motor folder when one is given (with the casing's mass
+/// from the file's header), else a placeholder file name to supply. Returns the motor's length.
+fn write_mount(
+    s: &mut String,
+    m: &Motor,
+    offset: f64,
+    options: &ImportOptions,
+    notes: &mut Vec<String>,
+) -> f64 {
     let found = options
         .motors_dir
         .as_deref()
@@ -391,7 +445,6 @@ pub(crate) fn write_motor(
             (super::emit::motor_file_name(&m.designation), None, m.length)
         }
     };
-    let _ = writeln!(s, "[{table}]");
     let _ = writeln!(s, "file = {}", q(&file));
     let _ = writeln!(
         s,
@@ -424,14 +477,12 @@ pub(crate) fn write_motor(
             f(m.cluster_radius)
         );
     }
-    if let Some(Some((after, delay))) = ignition {
-        let _ = writeln!(
-            s,
-            "ignition = {{ after = {}, delay = \"{} s\" }}",
-            q(after),
-            f(*delay)
-        );
-    }
+    length
+}
+
+/// `[<table>.grain]`: the propellant as a point at mid-length of a motor of `length` (no grain geometry in the
+/// .ork; OpenRocket's centre of mass of a thrust-curve motor).
+fn write_grain(s: &mut String, table: &str, length: f64) {
     let _ = writeln!(
         s,
         "\n[{table}.grain]\nmodel = \"point\"\ncenter_from_nozzle = {}\n",
