@@ -4,7 +4,7 @@
 
 use crate::hazard::{zone_probabilities, Zone, ZoneKind, ZoneProbability};
 use crate::landing::analyse;
-use crate::runner::{Study, SUMMARY_COLUMNS};
+use crate::runner::{Study, BODY_LANDING_COLUMNS, SUMMARY_COLUMNS};
 use crate::McError;
 
 /// A cell's settings: SI values (degrees for angles) of mission fields.
@@ -117,14 +117,29 @@ pub fn reduce_cell(
         .iter()
         .filter(|z| z.kind == ZoneKind::KeepOut)
         .collect();
-    let bad = points
+    // Every body of a flight that lands counts: the main body's landing, then each spent stage's (its columns
+    // after the summary's, in the records of the flights that finished, in the order of `points`).
+    let bodies: Vec<Vec<[f64; 2]>> = points
         .iter()
-        .filter(|p| {
-            let outside = !keep_in.is_empty() && !keep_in.iter().any(|z| z.contains(p[0], p[1]));
-            let forbidden = keep_out.iter().any(|z| z.contains(p[0], p[1]));
-            outside || forbidden
+        .zip(records.iter().filter(|r| r.status == "ok"))
+        .map(|(p, r)| {
+            let mut all = vec![*p];
+            let extra = r.summary.get(SUMMARY_COLUMNS.len()..).unwrap_or(&[]);
+            all.extend(
+                extra
+                    .chunks(BODY_LANDING_COLUMNS.len())
+                    .map(|c| [c[0], c[1]])
+                    .filter(|q| q[0].is_finite() && q[1].is_finite()),
+            );
+            all
         })
-        .count();
+        .collect();
+    let is_bad = |p: &[f64; 2]| {
+        let outside = !keep_in.is_empty() && !keep_in.iter().any(|z| z.contains(p[0], p[1]));
+        let forbidden = keep_out.iter().any(|z| z.contains(p[0], p[1]));
+        outside || forbidden
+    };
+    let bad = bodies.iter().filter(|ps| ps.iter().any(is_bad)).count();
     // The smoothed risk: P(bad) = 1 - P(inside some keep-in) P(outside every keep-out), the soft
     // indicators of different zones combined as independent.
     let soft_bad = |p: &[f64; 2]| {
@@ -156,7 +171,12 @@ pub fn reduce_cell(
             high,
         }
     });
-    let risk_smooth = points.iter().map(soft_bad).sum::<f64>() / n as f64;
+    // A flight's bodies combined as independent: P(bad) = 1 - prod (1 - P(body bad)).
+    let risk_smooth = bodies
+        .iter()
+        .map(|ps| 1.0 - ps.iter().map(|p| 1.0 - soft_bad(p)).product::<f64>())
+        .sum::<f64>()
+        / n as f64;
     let (low, high) = crate::hazard::wilson_interval(bad, n);
     let risk = ZoneProbability {
         name: "risk".into(),
@@ -350,5 +370,72 @@ pub fn optimise_rail(
         _ => Err(err.unwrap_or_else(|| {
             McError::Options("rail optimisation found no flyable setting".into())
         })),
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::hazard::{Zone, ZoneKind};
+    use crate::runner::FlightRecord;
+
+    /// A flight whose main body lands at `main` and whose one spent stage lands at `stage`.
+    fn record(i: u64, main: [f64; 2], stage: [f64; 2]) -> FlightRecord {
+        let mut summary = vec![0.0; SUMMARY_COLUMNS.len()];
+        summary.extend([stage[0], stage[1], stage[0].hypot(stage[1])]);
+        let at = |c: &str| SUMMARY_COLUMNS.iter().position(|x| *x == c).unwrap();
+        summary[at("landing_east_m")] = main[0];
+        summary[at("landing_north_m")] = main[1];
+        FlightRecord {
+            index: i,
+            status: "ok".into(),
+            drawn: vec![],
+            summary,
+            grid: vec![],
+        }
+    }
+
+    /// The risk counts every body that lands: a keep-out zone only the spent boosters reach makes those flights
+    /// bad, though every main body lands clear of it.
+    #[test]
+    fn the_risk_counts_every_body_that_lands() {
+        let zone = Zone {
+            name: "road".into(),
+            kind: ZoneKind::KeepOut,
+            rings: vec![vec![
+                [-50.0, -50.0],
+                [50.0, -50.0],
+                [50.0, 50.0],
+                [-50.0, 50.0],
+            ]],
+        };
+        // Main bodies 500-540 m east; boosters at the pad (in the zone) for flights 0-2, 300 m north for 3-9.
+        let records: Vec<FlightRecord> = (0..10)
+            .map(|i| {
+                let main = [500.0 + 4.0 * i as f64, 10.0 * i as f64];
+                let stage = if i < 3 { [0.0, 0.0] } else { [0.0, 300.0] };
+                record(i, main, stage)
+            })
+            .collect();
+        let points: Vec<[f64; 2]> = records
+            .iter()
+            .map(|r| {
+                let at = |c: &str| SUMMARY_COLUMNS.iter().position(|x| *x == c).unwrap();
+                [
+                    r.summary[at("landing_east_m")],
+                    r.summary[at("landing_north_m")],
+                ]
+            })
+            .collect();
+        let c = reduce_cell(vec![], points, &records, &[zone], None).unwrap();
+        assert_eq!(c.risk.inside, 3, "{:?}", c.risk);
+        assert!((c.risk.probability - 0.3).abs() < 1e-12);
+        // The zone's own table is the main bodies': none lands in it.
+        assert_eq!(c.zones[0].inside, 0);
+        assert!(
+            c.risk_smooth > 0.25 && c.risk_smooth < 0.35,
+            "{}",
+            c.risk_smooth
+        );
     }
 }
