@@ -122,8 +122,8 @@ pub(crate) struct Design {
     /// event, delay).
     pub separations: Vec<((String, f64), Vec<(String, String, f64)>)>,
     /// The stage whose components are being read.
-    current_stage: usize,
-    mounts: usize,
+    pub(crate) current_stage: usize,
+    pub(crate) mounts: usize,
     pub notes: Vec<String>,
 }
 
@@ -216,68 +216,20 @@ pub(crate) fn read(rocket: Node) -> Design {
             inner_r.max(0.0),
             p.aft_r.unwrap_or(0.0),
         );
-        mount(&mut d, i.node, p.top, p.len);
-        let elems = apply_overrides(i.node, p.top, own, kids, p.aft_r.unwrap_or(0.0), p.len);
+        super::mounts::mount(&mut d, i.node, p.top, p.len);
+        let elems = super::overrides::apply_overrides(
+            i.node,
+            p.top,
+            own,
+            kids,
+            p.aft_r.unwrap_or(0.0),
+            p.len,
+        );
         d.mass_stage
             .extend(std::iter::repeat_n(i.stage, elems.len()));
         d.mass.extend(elems);
     }
-    // Stage-level overrides (a stage's mass and centre of mass with everything in it).
-    for (k, stage) in stage_nodes.iter().enumerate() {
-        if num(*stage, "overridemass").is_none() && num(*stage, "overridecg").is_none() {
-            continue;
-        }
-        let elems = d.stage_mass(k);
-        let top = d.stage_tops[k];
-        let end = d.stage_tops.get(k + 1).copied().unwrap_or(x);
-        let r = d
-            .parts
-            .iter()
-            .filter(|p| p.stage == k)
-            .filter_map(|p| p.aft_r)
-            .fold(0.0, f64::max);
-        // The stage's override covers its components (OpenRocket's stage overrides are always of the whole
-        // stage).
-        let stage_override = |c: Node| {
-            let om = num(c, "overridemass").filter(|m| *m >= 0.0);
-            let ocg = num(c, "overridecg").map(|v| top + v);
-            (om, ocg)
-        };
-        let (om, ocg) = stage_override(*stage);
-        let (m, xc) = shapes::combine(&elems);
-        let (ia, it) = shapes::inertias(&elems);
-        let (ka2, kt2) = if m > 0.0 {
-            (ia / m, it / m)
-        } else {
-            (r * r, r * r / 2.0 + (end - top).powi(2) / 12.0)
-        };
-        let merged = MassElem {
-            m: om.unwrap_or(m),
-            x: ocg.unwrap_or(xc),
-            ka2,
-            kt2,
-        };
-        let keep: Vec<(MassElem, usize)> = d
-            .mass
-            .iter()
-            .zip(&d.mass_stage)
-            .filter(|(_, &s)| s != k)
-            .map(|(e, &s)| (*e, s))
-            .chain(std::iter::once((merged, k)))
-            .collect();
-        d.mass = keep.iter().map(|p| p.0).collect();
-        d.mass_stage = keep.iter().map(|p| p.1).collect();
-        d.notes.push(format!(
-            "stage {:?}: its mass override ({} kg{}) replaces its components' masses",
-            d.stage_names[k],
-            super::emit::f(merged.m),
-            if ocg.is_some() {
-                ", with its centre of mass"
-            } else {
-                ""
-            }
-        ));
-    }
+    super::overrides::apply_stage_overrides(&mut d, &stage_nodes, x);
     d
 }
 
@@ -402,139 +354,6 @@ fn part_mass(p: &Part) -> Vec<MassElem> {
     v
 }
 
-/// OpenRocket's mass overrides: `overridemass` replaces the component's own mass (or, with
-/// `overridesubcomponents`, that of the component with everything inside it); `overridecg` places the centre
-/// of mass at that distance from the component's fore end.
-fn apply_overrides(
-    c: Node,
-    top: f64,
-    own: Vec<MassElem>,
-    kids: Vec<MassElem>,
-    r: f64,
-    len: f64,
-) -> Vec<MassElem> {
-    let om = num(c, "overridemass").filter(|m| *m >= 0.0);
-    let ocg = num(c, "overridecg").map(|x| top + x);
-    // "overridesubcomponents" before OpenRocket 22.02; "overridesubcomponentsmass" (and ...cg) since.
-    let covers_subcomponents = flag(c, "overridesubcomponents")
-        || flag(c, "overridesubcomponentsmass")
-        || flag(c, "overridesubcomponentscg");
-    if covers_subcomponents && (om.is_some() || ocg.is_some()) {
-        let all: Vec<MassElem> = own.into_iter().chain(kids).collect();
-        let (m, x) = shapes::combine(&all);
-        let m_new = om.unwrap_or(m);
-        let x_new = ocg.unwrap_or(x);
-        let (ia, it) = shapes::inertias(&all);
-        let (ka2, kt2) = if m > 0.0 {
-            (ia / m, it / m)
-        } else {
-            (r * r, r * r / 2.0 + len * len / 12.0)
-        };
-        return vec![MassElem {
-            m: m_new,
-            x: x_new,
-            ka2,
-            kt2,
-        }];
-    }
-    let mut own = own;
-    let (m, x) = shapes::combine(&own);
-    if let Some(m_new) = om {
-        if m > 0.0 {
-            own.iter_mut().for_each(|e| e.m *= m_new / m);
-        } else {
-            own = vec![shapes::solid(m_new, r, len, top)];
-        }
-    }
-    if let Some(x_new) = ocg {
-        own.iter_mut().for_each(|e| e.x += x_new - x);
-    }
-    own.into_iter().chain(kids).collect()
-}
-
-/// A motor mount (`<motormount>` inside a body tube or inner tube): its motors, placed with their nozzle at the
-/// mount's aft end plus the overhang, each with its configuration's ignition and the mount's cluster.
-fn mount(d: &mut Design, c: Node, top: f64, len: f64) {
-    let Some(mm) = child(c, "motormount") else {
-        return;
-    };
-    d.mounts += 1;
-    let aft = top + len + num(mm, "overhang").unwrap_or(0.0);
-    let default_event = text(mm, "ignitionevent")
-        .unwrap_or("automatic")
-        .to_ascii_lowercase();
-    let default_delay = num(mm, "ignitiondelay").unwrap_or(0.0);
-    let (cluster_name, cluster_count, cluster_radius) = cluster(c);
-    for m in mm
-        .children()
-        .filter(|m| m.is_element() && m.tag_name().name() == "motor")
-    {
-        let configid = m.attribute("configid").map(str::to_string);
-        let ignition = mm
-            .children()
-            .filter(|i| i.is_element() && i.tag_name().name() == "ignitionconfiguration")
-            .find(|i| i.attribute("configid") == configid.as_deref());
-        let (ignition_event, ignition_delay) = match ignition {
-            Some(i) => (
-                text(i, "ignitionevent")
-                    .unwrap_or(&default_event)
-                    .to_ascii_lowercase(),
-                num(i, "ignitiondelay").unwrap_or(default_delay),
-            ),
-            None => (default_event.clone(), default_delay),
-        };
-        d.motors.push(Motor {
-            designation: text(m, "designation").unwrap_or("motor").to_string(),
-            manufacturer: text(m, "manufacturer").unwrap_or("").to_string(),
-            diameter: num(m, "diameter").unwrap_or(0.0),
-            length: num(m, "length").unwrap_or(0.0),
-            delay: num(m, "delay"),
-            aft,
-            configid,
-            stage: d.current_stage,
-            ignition_event,
-            ignition_delay,
-            cluster_count,
-            cluster_radius,
-            cluster_name: cluster_name.clone(),
-            mount: d.mounts,
-            digest: text(m, "digest").map(str::to_string),
-        });
-    }
-}
-
-/// OpenRocket's cluster of an inner tube (`<clusterconfiguration>`, `<clusterscale>`): its name, motor count
-/// and the root-mean-square radius of the motors' axes. The configurations' points are OpenRocket's
-/// (ClusterConfiguration: unit distance between the closest tubes), scaled by the tube's outer diameter times
-/// the cluster scale.
-fn cluster(c: Node) -> (String, u32, f64) {
-    let cfg = text(c, "clusterconfiguration").unwrap_or("single");
-    let s3 = 3f64.sqrt();
-    let s2 = 2f64.sqrt();
-    let r5 = 1.0 / (2.0 * (std::f64::consts::PI / 5.0).sin());
-    let ring = |n: usize, r: f64| -> Vec<f64> { vec![r; n] };
-    // Distances of the points from the centre.
-    let radii: Vec<f64> = match cfg {
-        "double" => vec![0.5, 0.5],
-        "3-row" => vec![1.0, 0.0, 1.0],
-        "4-row" => vec![1.5, 0.5, 0.5, 1.5],
-        "3-ring" => ring(3, 1.0 / s3),
-        "4-ring" => ring(4, 1.0 / s2),
-        "5-ring" => ring(5, r5),
-        "6-ring" => ring(6, 1.0),
-        "3-star" => vec![0.0, 1.0, 1.0, 1.0],
-        "4-star" => vec![0.0, 1.0, 1.0, 1.0, 1.0],
-        "5-star" => vec![0.0, 1.0, 1.0, 1.0, 1.0, 1.0],
-        "6-star" => vec![0.0, 1.0, 1.0, 1.0, 1.0, 1.0, 1.0],
-        _ => vec![0.0],
-    };
-    let separation =
-        2.0 * num(c, "outerradius").unwrap_or(0.0) * num(c, "clusterscale").unwrap_or(1.0);
-    let n = radii.len();
-    let rms = (radii.iter().map(|r| r * r).sum::<f64>() / n as f64).sqrt() * separation;
-    (cfg.to_string(), n as u32, if n > 1 { rms } else { 0.0 })
-}
-
 /// The inner components of a parent whose fore end is at `top`, of length `len`, inner radius `inner_r` and
 /// outer radius `outer_r`; returns their mass elements.
 fn read_children(
@@ -579,7 +398,7 @@ fn read_children(
             "innertube" | "tubecoupler" | "engineblock" => {
                 let ri = outer - num(c, "thickness").unwrap_or(0.0);
                 let kids = read_children(d, c, ctop, clen, ri.max(0.0), outer);
-                mount(d, c, ctop, clen);
+                super::mounts::mount(d, c, ctop, clen);
                 (vec![shapes::tube(rho, outer, ri, clen, ctop)], kids)
             }
             "centeringring" | "bulkhead" => {
@@ -723,7 +542,7 @@ fn read_children(
                 (Vec::new(), Vec::new())
             }
         };
-        out.extend(apply_overrides(
+        out.extend(super::overrides::apply_overrides(
             c,
             ctop,
             own,

@@ -12,6 +12,8 @@ mod design;
 mod emit;
 mod fins;
 mod motors;
+mod mounts;
+mod overrides;
 mod shapes;
 mod staged;
 mod xml;
