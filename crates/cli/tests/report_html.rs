@@ -287,6 +287,69 @@ fn report_of_a_flight_renders_in_chromium() {
     );
 }
 
+fn two_stage_folders() -> &'static Path {
+    static DIR: OnceLock<PathBuf> = OnceLock::new();
+    once(&DIR, || {
+        let dir = temp("two-stage");
+        let (fly, mc) = (dir.join("fly"), dir.join("mc"));
+        run(&[
+            "fly",
+            "examples/two-stage/mission.toml",
+            "-q",
+            "--out",
+            fly.to_str().unwrap(),
+        ]);
+        run(&[
+            "mc",
+            "examples/two-stage/mission.toml",
+            "-n",
+            "20",
+            "-q",
+            "--out",
+            mc.to_str().unwrap(),
+        ]);
+        report(&fly);
+        report(&mc);
+        dir
+    })
+}
+
+/// A rocket of two stages: the flight's report has the spent booster's table, events and lines; the Monte
+/// Carlo report its landing circles, map and KML.
+#[test]
+fn reports_of_a_two_stage_rocket() {
+    let dir = two_stage_folders();
+    let fly = std::fs::read_to_string(dir.join("fly/report.html")).unwrap();
+    assert!(fly.contains("Spent stages (summary.json bodies)"));
+    assert!(fly.contains("Events of the stage booster (events-booster.csv)"));
+    assert!(fly.contains("the top stage, and each spent stage"));
+    assert_eq!(fly.matches("<img ").count(), 5);
+    let mc = std::fs::read_to_string(dir.join("mc/report.html")).unwrap();
+    assert!(mc.contains("Circles about the mean of the stage booster&#39;s landing points"));
+    assert!(mc.contains("download=\"landing-booster.kml\""));
+    let svgs = svg_count(&dir.join("mc"));
+    assert_eq!(mc.matches("<img ").count(), svgs);
+    assert!(dir.join("mc/landing_map-booster.svg").exists());
+}
+
+#[test]
+#[cfg_attr(
+    not(apogee_chromium),
+    ignore = "needs Chromium: `chromium` on the PATH (Debian: apt-get install chromium)"
+)]
+fn reports_of_a_two_stage_rocket_render_in_chromium() {
+    let dir = two_stage_folders();
+    assert_eq!(
+        renders_cleanly(&dir.join("fly/report.html"), "two-fly", 5),
+        5
+    );
+    let svgs = svg_count(&dir.join("mc"));
+    assert_eq!(
+        renders_cleanly(&dir.join("mc/report.html"), "two-mc", svgs),
+        svgs as u64
+    );
+}
+
 fn monte_carlo_folder() -> &'static Path {
     static DIR: OnceLock<PathBuf> = OnceLock::new();
     once(&DIR, || {

@@ -14,6 +14,8 @@ const BLUE: (u8, u8, u8) = (31, 119, 180);
 const RED: (u8, u8, u8) = (214, 39, 40);
 const GREEN: (u8, u8, u8) = (44, 160, 44);
 const WHITE: (u8, u8, u8) = (255, 255, 255);
+/// Colours of the spent stages' lines, cycled.
+const STAGE_COLOURS: [(u8, u8, u8); 3] = [(255, 127, 14), (148, 103, 189), (140, 86, 75)];
 
 /// Width over height of the plotting area of [`line_chart`] (900 x 560 pixels less margins, caption
 /// and label areas), to draw a map at about one metre per pixel both ways.
@@ -61,7 +63,66 @@ pub fn build(dir: &Path, page: &mut Page) -> Result<(), HtmlError> {
 
     let events = Csv::read_all(&dir.join("events.csv"))?;
     let trajectory = Csv::read_all(&dir.join("trajectory.csv"))?;
-    plots(page, &trajectory, &events)?;
+    // The spent stages: their summary, and their own trajectories and events (trajectory-<stage>.csv).
+    let mut stages = Vec::new();
+    let mut own_files = vec![
+        "summary.json".to_string(),
+        "trajectory.csv".to_string(),
+        "events.csv".to_string(),
+    ];
+    if let Some(bodies) = s.get("bodies").and_then(|b| b.as_array()) {
+        let mut rows = Vec::new();
+        for b in bodies {
+            let name = b
+                .get("name")
+                .and_then(|n| n.as_str())
+                .unwrap_or("?")
+                .to_string();
+            let num = |path: &str| b.pointer(path).and_then(|v| v.as_f64());
+            let fmt = |v: Option<f64>, digits: usize| {
+                v.map_or_else(|| "-".to_string(), |x| format!("{x:.digits$}"))
+            };
+            rows.push(vec![
+                name.clone(),
+                fmt(num("/mass_kg"), 3),
+                fmt(num("/separation/time_s"), 2),
+                fmt(num("/separation/altitude_agl_m"), 1),
+                fmt(num("/separation/speed_mps"), 1),
+                fmt(num("/apogee/altitude_agl_m"), 1),
+                fmt(num("/landing/time_s"), 1),
+                fmt(num("/landing/distance_m"), 0),
+                fmt(num("/landing/speed_mps"), 1),
+            ]);
+            let t_file = format!("trajectory-{name}.csv");
+            let e_file = format!("events-{name}.csv");
+            let t = Csv::read_all(&dir.join(&t_file))?;
+            let e = Csv::read_all(&dir.join(&e_file))?;
+            own_files.extend([t_file, e_file]);
+            stages.push((name, t, e));
+        }
+        page.tables.push(Table {
+            title: "Spent stages (summary.json bodies)".into(),
+            note: Some("Each flies from its separation to its own landing as a point mass with its own drag and recovery; its rows are in trajectory-<stage>.csv, its events in events-<stage>.csv.".into()),
+            header: [
+                "stage",
+                "mass (kg)",
+                "separation (s)",
+                "at (m AGL)",
+                "speed (m/s)",
+                "highest (m AGL)",
+                "landing (s)",
+                "from the pad (m)",
+                "landing speed (m/s)",
+            ]
+            .iter()
+            .map(|h| h.to_string())
+            .collect(),
+            rows,
+            folded: false,
+            class: "",
+        });
+    }
+    plots(page, &trajectory, &events, &stages)?;
     page.tables.push(Table {
         title: "Events (events.csv)".into(),
         note: Some("Time from ignition; position east and north of the pad.".into()),
@@ -76,7 +137,18 @@ pub fn build(dir: &Path, page: &mut Page) -> Result<(), HtmlError> {
         page.tables
             .push(Table::pairs("Integrator statistics", rows));
     }
-    super::list_files(dir, page, &["summary.json", "trajectory.csv", "events.csv"]);
+    for (name, _, e) in &stages {
+        page.tables.push(Table {
+            title: format!("Events of the stage {name} (events-{name}.csv)"),
+            note: None,
+            header: e.header.clone(),
+            rows: e.display_rows(),
+            folded: true,
+            class: "",
+        });
+    }
+    let own: Vec<&str> = own_files.iter().map(String::as_str).collect();
+    super::list_files(dir, page, &own);
     Ok(())
 }
 
@@ -232,7 +304,21 @@ fn zip(x: &[f64], y: &[f64]) -> Vec<(f64, f64)> {
     x.iter().copied().zip(y.iter().copied()).collect()
 }
 
-fn plots(page: &mut Page, t: &Csv, events: &Csv) -> Result<(), HtmlError> {
+fn plots(
+    page: &mut Page,
+    t: &Csv,
+    events: &Csv,
+    stages: &[(String, Csv, Csv)],
+) -> Result<(), HtmlError> {
+    // Each spent stage's altitude and ground track, from its own trajectory.
+    let stage_series = |y: &str, x: &str| -> Vec<(String, Vec<(f64, f64)>)> {
+        stages
+            .iter()
+            .filter_map(|(name, c, _)| Some((name.clone(), zip(&c.numbers(x)?, &c.numbers(y)?))))
+            .collect()
+    };
+    let stage_altitudes = stage_series("altitude_agl_m", "time_s");
+    let stage_tracks = stage_series("north_m", "east_m");
     let tmp = TempDir::new()?;
     let col = |name: &str| t.numbers(name);
     let Some(time) = col("time_s") else {
@@ -271,15 +357,23 @@ fn plots(page: &mut Page, t: &Csv, events: &Csv) -> Result<(), HtmlError> {
         };
     if let Some(alt) = col("altitude_agl_m") {
         let pts = zip(&time, &alt);
+        let mut series = vec![
+            line("altitude", &pts, BLUE),
+            dots("events", &event_points, RED),
+        ];
+        for (k, (name, p)) in stage_altitudes.iter().enumerate() {
+            series.push(line(name, p, STAGE_COLOURS[k % STAGE_COLOURS.len()]));
+        }
         chart(
             "altitude.svg",
-            "altitude above ground",
+            if stages.is_empty() {
+                "altitude above ground"
+            } else {
+                "altitude above ground (the top stage, and each spent stage)"
+            },
             "time from ignition (s)",
             "altitude AGL (m)",
-            &[
-                line("altitude", &pts, BLUE),
-                dots("events", &event_points, RED),
-            ],
+            &series,
         )?;
     }
     if let Some(speed) = col("speed_mps") {
@@ -340,11 +434,17 @@ fn plots(page: &mut Page, t: &Csv, events: &Csv) -> Result<(), HtmlError> {
             "ground track (pad and landing marked)",
             "east of the pad (m)",
             "north of the pad (m)",
-            &[
-                line("track", &pts, BLUE),
-                dots("pad, landing", &ends, RED),
-                dots("(axes at about equal scale)", &scale, WHITE),
-            ],
+            &{
+                let mut series = vec![
+                    line("track", &pts, BLUE),
+                    dots("pad, landing", &ends, RED),
+                    dots("(axes at about equal scale)", &scale, WHITE),
+                ];
+                for (k, (name, p)) in stage_tracks.iter().enumerate() {
+                    series.push(line(name, p, STAGE_COLOURS[k % STAGE_COLOURS.len()]));
+                }
+                series
+            },
         )?;
     }
     Ok(())

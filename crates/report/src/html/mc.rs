@@ -72,6 +72,24 @@ pub fn build(dir: &Path, page: &mut Page) -> Result<(), HtmlError> {
         }
     }
 
+    // Each spent stage's landings (landing.json `bodies`).
+    let mut stage_kml = Vec::new();
+    for b in landing
+        .get("bodies")
+        .and_then(|b| b.as_array())
+        .into_iter()
+        .flatten()
+    {
+        let name = b.get("name").and_then(|n| n.as_str()).unwrap_or("?");
+        if let Some(l) = b.get("landing").filter(|l| !l.is_null()) {
+            page.summary.extend(circles_and_ellipses(
+                l,
+                &format!("stage {name}'s landing points"),
+            ));
+        }
+        stage_kml.push(name.to_string());
+    }
+
     let flights = flights_tables(dir, page)?;
     page.tables.extend(flights);
 
@@ -88,6 +106,17 @@ pub fn build(dir: &Path, page: &mut Page) -> Result<(), HtmlError> {
         "application/vnd.google-earth.kml+xml",
         "landing points, CEP circles and ellipses for Google Earth",
     );
+    for name in &stage_kml {
+        super::attach(
+            dir,
+            page,
+            &format!("landing-{name}.kml"),
+            "application/vnd.google-earth.kml+xml",
+            &format!(
+                "the stage {name}'s landing points, CEP circles and ellipses for Google Earth"
+            ),
+        );
+    }
     super::list_files(
         dir,
         page,
