@@ -417,9 +417,13 @@ fn fuzz_dispersion_reader() {
 /// burnout (or the burnout under canopy), its landing last, and never less mass than its dry mass.
 #[test]
 fn fuzz_mission_reader_and_flight() {
+    // The two-stage example too, its motors read from beside the mission like the first flight's.
+    let two_stage = String::from_utf8_lossy(&example("examples/two-stage/mission.toml"))
+        .replace("../first-flight/EXAMPLE-J400.eng", "EXAMPLE-J400.eng")
+        .into_bytes();
     campaign(
         "mission",
-        vec![example("examples/first-flight/mission.toml")],
+        vec![example("examples/first-flight/mission.toml"), two_stage],
         |b, dir| {
             let path = dir.join("mission.toml");
             std::fs::write(&path, b).unwrap();
@@ -456,8 +460,33 @@ fn flight_invariants(m: &apogee_flight::Mission, f: &apogee_flight::Flight) -> R
     if f.events.iter().any(|e| e.time_s > landing + 1e-9) {
         return Err("an event after the landing".into());
     }
-    let dry = m.vehicle.mass_state(1e9).mass_kg;
-    if let Some(row) = f.trajectory.iter().find(|r| r.mass_kg < dry - 1e-9) {
+    // The vehicle flying at a time: the stack until its first separation, then the vehicle above each stage
+    // that has gone; its mass never drops below that vehicle's with every motor burnt out.
+    let flying = |t: f64| {
+        m.stages
+            .iter()
+            .rev()
+            .find(|st| st.separation_s <= t + 1e-9)
+            .map_or(&m.vehicle, |st| &st.upper)
+    };
+    for b in &f.bodies {
+        let Some(st) = m.stages.iter().find(|st| st.name == b.name) else {
+            return Err(format!("a body {:?} of no stage", b.name));
+        };
+        let dry = st.spent.mass_state(1e9).mass_kg;
+        if let Some(row) = b.trajectory.iter().find(|r| r.mass_kg < dry - 1e-9) {
+            return Err(format!(
+                "the stage {}'s mass {} kg below its dry mass {dry} kg at {} s",
+                b.name, row.mass_kg, row.time_s
+            ));
+        }
+    }
+    if let Some(row) = f
+        .trajectory
+        .iter()
+        .find(|r| r.mass_kg < flying(r.time_s).mass_state(1e9).mass_kg - 1e-9)
+    {
+        let dry = flying(row.time_s).mass_state(1e9).mass_kg;
         return Err(format!(
             "mass {} kg below the dry mass {dry} kg at {} s",
             row.mass_kg, row.time_s
