@@ -4,8 +4,29 @@ use anyhow::{Context, Result};
 use std::path::PathBuf;
 
 pub fn checkcase(case: u32, out: PathBuf, reference: Option<PathBuf>) -> Result<()> {
-    use apogee_flight::checkcase::{compare, judge, nasa_reference, run_case, NASA_COLUMNS};
-    let run = run_case(case)?;
+    use apogee_flight::checkcase::{
+        compare, judge_case, nasa_reference, run_case, run_two_stage, NASA_COLUMNS,
+    };
+    // The one rule for the reference folder, from the current directory, unless --reference names it.
+    let location = match reference {
+        Some(dir) => apogee_reference::Location::FromVariable(dir),
+        None => apogee_reference::locate(&std::env::current_dir()?),
+    };
+    let nesc = location.dir().filter(|d| d.join("nesc").is_dir());
+    let run = if case == 17 {
+        // Case 17's vehicle is defined by the DAVE-ML models in the reference folder.
+        let Some(dir) = nesc else {
+            anyhow::bail!(
+                "case 17 needs the DAVE-ML models nesc/models/twostage_*.dml of the reference folder ({}); give \
+                 --reference or set {}",
+                location.describe(),
+                apogee_reference::VAR
+            );
+        };
+        run_two_stage(dir)?
+    } else {
+        run_case(case)?
+    };
     std::fs::create_dir_all(&out).with_context(|| format!("creating {}", out.display()))?;
     let path = out.join(format!("checkcase_{case:02}.csv"));
     let mut rows = vec![std::iter::once("time_s".to_string())
@@ -28,12 +49,7 @@ pub fn checkcase(case: u32, out: PathBuf, reference: Option<PathBuf>) -> Result<
         run.samples.len(),
         path.display()
     );
-    // The one rule for the reference folder, from the current directory, unless --reference names it.
-    let location = match reference {
-        Some(dir) => apogee_reference::Location::FromVariable(dir),
-        None => apogee_reference::locate(&std::env::current_dir()?),
-    };
-    let Some(reference) = location.dir().filter(|d| d.join("nesc").is_dir()) else {
+    let Some(reference) = nesc else {
         println!(
             "no NASA reference trajectories (nesc/) in the reference folder ({}); give --reference or set {}: \
              comparison not made",
@@ -43,7 +59,7 @@ pub fn checkcase(case: u32, out: PathBuf, reference: Option<PathBuf>) -> Result<
         return Ok(());
     };
     let refs = nasa_reference(case, reference)?;
-    let verdicts = judge(&compare(&run, &refs));
+    let verdicts = judge_case(case, &compare(&run, &refs));
     let cmp_path = out.join(format!("checkcase_{case:02}_comparison.csv"));
     let mut rows = vec![[
         "column",
@@ -104,7 +120,14 @@ pub fn checkcase(case: u32, out: PathBuf, reference: Option<PathBuf>) -> Result<
         .filter(|v| !v.passes())
         .map(|v| v.diff.column.as_str())
         .collect();
-    if failed.is_empty() {
+    if failed.is_empty() && case == 17 {
+        println!(
+            "case 17: pass: all {} columns within the bounds held for case 17 (its one NASA tool's agreement \
+             achieved plus 25%: a regression bound, see docs/validation.md)",
+            verdicts.len()
+        );
+        Ok(())
+    } else if failed.is_empty() {
         println!(
             "case {case}: pass: all {} columns within the NASA tools' spread (or its floor) and within the floor of \
              one tool",

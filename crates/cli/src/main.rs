@@ -176,7 +176,7 @@ enum Command {
     /// history with the NASA columns, and compare it with the NASA tools' trajectories when the reference
     /// data is found.
     Checkcase {
-        /// Case number, 1 to 10.
+        /// Case number, 1 to 10, or 17 (two-stage rocket to orbit; needs the reference folder's models).
         case: u32,
         /// Output directory (created if missing).
         #[arg(long, short, default_value = "out")]

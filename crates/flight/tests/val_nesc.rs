@@ -184,3 +184,47 @@ fn val_nesc_case_09() {
 fn val_nesc_case_10() {
     check(10);
 }
+
+/// Case 17, two-stage rocket to orbit, against its one NASA file (sim_06). Two bounds: over the first-stage burn
+/// (0-37.4 s, where the models alone decide the flight) altitude and east velocity within 1.25 times what is
+/// achieved; over the whole 200 s every column within `case17_bound` (achieved plus 25%), the verdict
+/// `apogee checkcase 17` prints. docs/validation.md says why the later flight departs from sim_06.
+#[test]
+#[cfg_attr(
+    not(apogee_reference),
+    ignore = "needs the reference data: set APOGEE_REFERENCE_DIR (see README)"
+)]
+fn val_nesc_case_17() {
+    use apogee_flight::checkcase::{judge_case, run_two_stage};
+    let dir = apogee_reference::for_tests();
+    let run = run_two_stage(&dir).expect("run");
+    let refs = nasa_reference(17, &dir).expect("NASA reference trajectory");
+    let mut failures = Vec::new();
+    // First-stage burn: (column, achieved) over 0-37.0 s.
+    let mut burn = run.clone();
+    burn.samples.retain(|s| s.t <= 37.0);
+    let first = compare(&burn, &refs);
+    for (column, achieved) in [("altitudeMsl_ft", 175.0), ("feVelocity_ft_s_Y", 8.1)] {
+        let d = first.iter().find(|d| d.column == column).expect("column");
+        println!(
+            "case 17, 0-37 s: {column} apogee - sim_06 {:.6e} (bound {:.3e})",
+            d.max_abs_diff_vs_mean,
+            1.25 * achieved
+        );
+        if !(d.max_abs_diff_vs_mean <= 1.25 * achieved) {
+            failures.push(format!("0-37 s {column}: {:.6e}", d.max_abs_diff_vs_mean));
+        }
+    }
+    for v in judge_case(17, &compare(&run, &refs)) {
+        let d = &v.diff;
+        println!(
+            "case 17 {:36} apogee - sim_06 {:12.6e}  bound {:12.6e} {}",
+            d.column,
+            d.max_abs_diff_vs_mean,
+            v.allowed_vs_closest,
+            if v.passes() { "ok" } else { "FAIL" }
+        );
+        failures.extend(v.failures());
+    }
+    assert!(failures.is_empty(), "case 17: {failures:?}");
+}

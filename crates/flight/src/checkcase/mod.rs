@@ -14,10 +14,12 @@
 //!   NASA tools' own spread about it ([`ColumnDiff`]).
 //! * [`judge`] decides each column's pass or fail against that spread ([`ColumnVerdict`]).
 
+pub mod daveml;
 pub mod planet;
 pub mod reference;
 pub mod run;
 pub mod scenario;
+pub mod twostage;
 pub mod units;
 pub mod vehicle;
 pub mod verdict;
@@ -25,14 +27,23 @@ pub mod verdict;
 pub use reference::{compare, nasa_reference, ColumnDiff, ReferenceTable};
 pub use run::{run_case, CaseRun, CaseSample, NASA_COLUMNS};
 pub use scenario::{scenario, Scenario};
-pub use verdict::{judge, ColumnVerdict};
+pub use twostage::run_two_stage;
+pub use verdict::{judge, judge_case, ColumnVerdict};
 
 /// Errors of the check-case runner and reference reader.
 #[derive(Debug, thiserror::Error)]
 pub enum CheckCaseError {
-    /// The case number is not one of the atmospheric cases 1-10.
-    #[error("unknown check-case {0}; accepted: 1 to 10")]
+    /// The case number is not one of the atmospheric cases 1-10 and 17.
+    #[error("unknown check-case {0}; accepted: 1 to 10, and 17 (which needs the reference folder's DAVE-ML models)")]
     UnknownCase(u32),
+    /// A DAVE-ML model file is malformed or lacks a value.
+    #[error("{file}: {message}")]
+    Model {
+        /// File.
+        file: String,
+        /// What is wrong.
+        message: String,
+    },
     /// The integrator failed.
     #[error("integration failed: {0}")]
     Integration(#[from] apogee_numerics::NumericsError),

@@ -83,7 +83,7 @@ pub struct CaseRun {
     pub samples: Vec<CaseSample>,
 }
 
-fn sample(s: &Scenario, t: f64, y: &[f64; 13]) -> CaseSample {
+pub(crate) fn sample(s: &Scenario, t: f64, y: &[f64; 13]) -> CaseSample {
     let k = kinematics(s, y);
     let w = inertial_rates(s, y, &k);
     let (lat, lon, h) = k.lat_lon_h;
