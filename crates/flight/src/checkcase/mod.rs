@@ -1,8 +1,8 @@
-//! Verification of the equations of motion against the atmospheric check-cases 1-10 of
+//! Verification of the equations of motion against the atmospheric check-cases 1-10 and 17 of
 //! NASA/TM-2015-218675, "Check-Cases for Verification of 6-Degree-of-Freedom Flight Vehicle
 //! Simulations" (Murri, Jackson, Shelton 2015): dropped sphere and tumbling brick over a
 //! rotating WGS84 Earth with J2 gravitation, a round Earth with and without rotation, steady wind
-//! and wind shear, and eastward and northward cannonballs.
+//! and wind shear, eastward and northward cannonballs, and the two-stage rocket to orbit ([`twostage`]).
 //!
 //! The check-case vehicles fly on the rocket's own rigid-body core ([`crate::rigid_body`]): only their
 //! force-and-moment models, Earth models and initial states are theirs ([`vehicle`]), so the cases verify the
