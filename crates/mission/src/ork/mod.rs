@@ -420,6 +420,78 @@ mod tests {
         }
     }
 
+    /// Two stages, each with a motor in the configuration: the booster becomes `[[stages]]` with its
+    /// configuration's separation (at its ejection charge, 2 s after burnout, plus 0.5 s), the sustainer's motor
+    /// lights at the booster's burnout plus 1 s (1.5 s after the separation, hot staging aside), the booster's
+    /// cluster of three is a count and a ring, and positions are from each stage's forward end.
+    #[test]
+    fn stages_are_imported_as_stages() {
+        let design = r#"<?xml version="1.0"?>
+<openrocket version="1.10"><rocket><name>Two</name>
+<motorconfiguration configid="c1" default="true"/>
+<subcomponents>
+ <stage><name>Sustainer</name><subcomponents>
+  <nosecone><name>N</name><overridemass>0.2</overridemass><length>0.3</length><thickness>0.002</thickness><shape>ogive</shape><aftradius>0.04</aftradius></nosecone>
+  <bodytube><name>T1</name><overridemass>0.8</overridemass><length>0.7</length><thickness>0.002</thickness><radius>0.04</radius>
+   <subcomponents>
+    <innertube><name>MMT1</name><position type="bottom">0.0</position><length>0.2</length><outerradius>0.015</outerradius><thickness>0.001</thickness>
+     <motormount><ignitionevent>automatic</ignitionevent><ignitiondelay>0.0</ignitiondelay><overhang>0.0</overhang>
+      <motor configid="c1"><manufacturer>X</manufacturer><designation>G40</designation><diameter>0.029</diameter><length>0.2</length><delay>6</delay></motor>
+      <ignitionconfiguration configid="c1"><ignitionevent>burnout</ignitionevent><ignitiondelay>1.0</ignitiondelay></ignitionconfiguration>
+     </motormount></innertube>
+   </subcomponents></bodytube>
+ </subcomponents></stage>
+ <stage><name>Booster</name>
+  <separationevent>burnout</separationevent><separationdelay>0.0</separationdelay>
+  <separationconfiguration configid="c1"><separationevent>ejection</separationevent><separationdelay>0.5</separationdelay></separationconfiguration>
+  <subcomponents>
+  <bodytube><name>T2</name><overridemass>0.5</overridemass><length>0.4</length><thickness>0.002</thickness><radius>0.04</radius>
+   <subcomponents>
+    <innertube><name>MMT2</name><position type="bottom">0.0</position><length>0.2</length><outerradius>0.01</outerradius><thickness>0.001</thickness>
+     <clusterconfiguration>3-ring</clusterconfiguration><clusterscale>1.0</clusterscale>
+     <motormount><ignitionevent>automatic</ignitionevent><ignitiondelay>0.0</ignitiondelay><overhang>0.0</overhang>
+      <motor configid="c1"><manufacturer>X</manufacturer><designation>D12</designation><diameter>0.018</diameter><length>0.07</length><delay>2</delay></motor>
+     </motormount></innertube>
+    <trapezoidfinset><name>F</name><position type="bottom">0.0</position><fincount>3</fincount><thickness>0.003</thickness><rootchord>0.1</rootchord><tipchord>0.05</tipchord><height>0.06</height><sweeplength>0.05</sweeplength></trapezoidfinset>
+   </subcomponents></bodytube>
+ </subcomponents></stage>
+</subcomponents></rocket>
+<simulations><simulation><name>s</name><conditions><configid>c1</configid><launchrodlength>1.5</launchrodlength></conditions>
+ <flightdata maxaltitude="300" timetoapogee="7" maxvelocity="90" flighttime="60" groundhitvelocity="5"/></simulation></simulations>
+</openrocket>"#;
+        let imp = import_xml(design, "two.ork").expect("imports");
+        let t: toml::Table = imp.mission_toml.parse().expect("valid TOML");
+        let st = &t["stages"].as_array().expect("stages")[0];
+        assert_eq!(st["name"].as_str(), Some("booster"), "{}", imp.mission_toml);
+        // Ejection charge: burnout + the motor's 2 s delay, then the configuration's 0.5 s.
+        assert_eq!(st["separation"]["after"].as_str(), Some("burnout"));
+        assert_eq!(st["separation"]["delay"].as_str(), Some("2.5 s"));
+        // The sustainer lights at the booster's burnout + 1 s, which is before the separation: at the separation.
+        assert_eq!(
+            t["motor"]["ignition"]["after"].as_str(),
+            Some("booster_separation")
+        );
+        assert_eq!(t["motor"]["ignition"]["delay"].as_str(), Some("0.0 s"));
+        assert!(
+            imp.notes.iter().any(|n| n.contains("hot staging")),
+            "{:?}",
+            imp.notes
+        );
+        // The booster's tube from its forward end (the sustainer's aft end, 1.0 m), its motor at its aft end.
+        assert!((num(&st["body_tubes"][0]["position"]) - 0.0).abs() < 1e-9);
+        assert!((num(&st["motor"]["position"]) - 0.4).abs() < 1e-9);
+        // Three motors on a ring: 1/sqrt(3) of the tube diameter (0.02 m) from the axis.
+        assert_eq!(st["motor"]["count"].as_integer(), Some(3));
+        assert!((num(&st["motor"]["cluster_radius"]) - 0.02 / 3f64.sqrt()).abs() < 1e-6);
+        // Masses per stage; the top stage's airframe ends where the booster starts.
+        assert!((num(&t["rocket"]["mass"]) - 1.0).abs() < 1e-9);
+        assert!((num(&st["mass"]) - 0.5).abs() < 1e-9);
+        // OpenRocket's stored result of the simulation reproduced.
+        let or = imp.openrocket.expect("stored result");
+        assert_eq!(or.simulation, "s");
+        assert!((or.max_altitude_m - 300.0).abs() < 1e-12);
+    }
+
     #[test]
     fn rejects_what_is_not_a_design() {
         assert!(import_xml("<openrocket><rocket/></openrocket>", "e.ork").is_err());
