@@ -88,6 +88,28 @@ pub(crate) fn mission(
     notes.extend(choice.notes.iter().cloned());
     let cfg = choice.configid.as_deref();
     let cond = choice.simulation.and_then(|s| child(s, "conditions"));
+    // What the import does not carry over, said rather than dropped: components' drag overrides and the
+    // simulation's extensions (OpenRocket plug-ins such as air-start or roll control).
+    for c in rocket.descendants().filter(|c| c.is_element()) {
+        if let Some(cd) = child(c, "overridecd").and_then(|o| o.text()) {
+            notes.push(format!(
+                "{} {}: OpenRocket's drag override (overridecd = {cd}) is not carried over; the drag is estimated from the geometry, this component's included",
+                c.tag_name().name(),
+                q(&super::xml::name(c))
+            ));
+        }
+    }
+    for e in choice
+        .simulation
+        .into_iter()
+        .flat_map(|s| s.descendants())
+        .filter(|e| e.is_element() && e.tag_name().name() == "extension")
+    {
+        notes.push(format!(
+            "simulation extension {} is not carried over",
+            q(e.attribute("extensionid").unwrap_or("?"))
+        ));
+    }
     super::conditions::write_site(&mut s, cond, &mut notes);
 
     // Airframe.

@@ -445,7 +445,7 @@ mod tests {
   <separationevent>burnout</separationevent><separationdelay>0.0</separationdelay>
   <separationconfiguration configid="c1"><separationevent>ejection</separationevent><separationdelay>0.5</separationdelay></separationconfiguration>
   <subcomponents>
-  <bodytube><name>T2</name><overridemass>0.5</overridemass><length>0.4</length><thickness>0.002</thickness><radius>0.04</radius>
+  <bodytube><name>T2</name><overridemass>0.5</overridemass><overridecd>0.3</overridecd><length>0.4</length><thickness>0.002</thickness><radius>0.04</radius>
    <subcomponents>
     <innertube><name>MMT2</name><position type="bottom">0.0</position><length>0.2</length><outerradius>0.01</outerradius><thickness>0.001</thickness>
      <clusterconfiguration>3-ring</clusterconfiguration><clusterscale>1.0</clusterscale>
@@ -486,6 +486,14 @@ mod tests {
         // Masses per stage; the top stage's airframe ends where the booster starts.
         assert!((num(&t["rocket"]["mass"]) - 1.0).abs() < 1e-9);
         assert!((num(&st["mass"]) - 0.5).abs() < 1e-9);
+        // A drag override is not carried over, and says so.
+        assert!(
+            imp.notes
+                .iter()
+                .any(|n| n.contains("\"T2\"") && n.contains("overridecd = 0.3")),
+            "{:?}",
+            imp.notes
+        );
         // OpenRocket's stored result of the simulation reproduced.
         let or = imp.openrocket.expect("stored result");
         assert_eq!(or.simulation, "s");
