@@ -21,23 +21,23 @@ struct Case {
 }
 
 const CASES: &[Case] = &[
-    Case { file: "3D printable nose cone and fins.ork", measured_percent: -3.3, why: "drag estimate (rough finish)" },
-    Case { file: "A simple model rocket.ork", measured_percent: -2.9, why: "drag estimate" },
+    Case { file: "3D printable nose cone and fins.ork", measured_percent: -4.7, why: "drag estimate (rough finish)" },
+    Case { file: "A simple model rocket.ork", measured_percent: -3.4, why: "drag estimate" },
     Case { file: "ARC payload rocket.ork", measured_percent: -0.1, why: "" },
-    Case { file: "Airstart timing.ork", measured_percent: 2.6, why: "drag estimate" },
-    Case { file: "Base drag hack (short-wide).ork", measured_percent: -13.4, why: "a component's drag override (overridecd = 0 on a virtual transition added for its centre of pressure) is not read: the transition's drag counts" },
-    Case { file: "Chute release.ork", measured_percent: 1.0, why: "" },
-    Case { file: "Clustered motors.ork", measured_percent: -2.5, why: "drag estimate" },
-    Case { file: "Deployable payload.ork", measured_percent: -2.3, why: "the payload stage has no motor: flown as one body" },
+    Case { file: "Airstart timing.ork", measured_percent: 1.6, why: "drag estimate" },
+    Case { file: "Base drag hack (short-wide).ork", measured_percent: -15.0, why: "a component's drag override (overridecd = 0 on a virtual transition added for its centre of pressure) is not read: the transition's drag counts" },
+    Case { file: "Chute release.ork", measured_percent: -1.6, why: "" },
+    Case { file: "Clustered motors.ork", measured_percent: -3.0, why: "drag estimate" },
+    Case { file: "Deployable payload.ork", measured_percent: -2.9, why: "the payload stage has no motor: flown as one body" },
     Case { file: "Dual parachute deployment.ork", measured_percent: -1.6, why: "" },
     Case { file: "Parallel booster staging.ork", measured_percent: 37.0, why: "parallel (side) boosters are not flown: their mass and drag are missing" },
     Case { file: "Pods--airframes and winglets.ork", measured_percent: 18.1, why: "pods are not read: their drag and mass are missing" },
     Case { file: "Pods--powered with recovery deployment.ork", measured_percent: -48.2, why: "powered pods are not flown" },
     Case { file: "Simulation extensions.ork", measured_percent: -7.1, why: "drag estimate of its airfoil fins" },
     Case { file: "Simulation scripting.ork", measured_percent: -7.2, why: "drag estimate of its airfoil fins" },
-    Case { file: "Three stage low power rocket.ork", measured_percent: -6.2, why: "drag estimate of the small stages" },
+    Case { file: "Three stage low power rocket.ork", measured_percent: -6.5, why: "drag estimate of the small stages" },
     Case { file: "Tube fin rocket.ork", measured_percent: -86.4, why: "tube fins are not read: the rocket flies unstable" },
-    Case { file: "Two stage high power rocket.ork", measured_percent: -2.0, why: "" },
+    Case { file: "Two stage high power rocket.ork", measured_percent: -2.4, why: "" },
 ];
 
 /// One design flown: (apogee, time to apogee, max speed, flight time) by apogee and by OpenRocket, and the

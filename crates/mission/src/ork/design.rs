@@ -27,6 +27,9 @@ pub(crate) struct Part {
     /// Aft and fore shoulders: (length, radius, thickness).
     pub aft_shoulder: Option<(f64, f64, f64)>,
     pub fore_shoulder: Option<(f64, f64, f64)>,
+    /// Whether each shoulder is closed by a cap (a disc of the shoulder's wall thickness at its end).
+    pub aft_capped: bool,
+    pub fore_capped: bool,
 }
 
 /// A fin set as a trapezoid.
@@ -277,6 +280,8 @@ fn read_part(c: Node, tag: &str, top: f64, len: f64) -> Part {
         finish: text(c, "finish").unwrap_or("normal").to_string(),
         aft_shoulder: shoulder(c, "aft"),
         fore_shoulder: shoulder(c, "fore"),
+        aft_capped: flag(c, "aftshouldercapped"),
+        fore_capped: flag(c, "foreshouldercapped"),
     }
 }
 
@@ -345,11 +350,24 @@ fn part_mass(p: &Part) -> Vec<MassElem> {
             v.push(shapes::shell(p.density, p.thickness, len, p.top, profile));
         }
     }
+    // A shoulder's cap: a disc of its wall thickness closing its far end (OpenRocket's "capped" shoulder).
     if let Some((l, r, t)) = p.aft_shoulder {
         v.push(shapes::tube(p.density, r, r - t, l, p.top + p.len));
+        if p.aft_capped {
+            v.push(shapes::tube(
+                p.density,
+                r - t,
+                0.0,
+                t,
+                p.top + p.len + l - t,
+            ));
+        }
     }
     if let Some((l, r, t)) = p.fore_shoulder {
         v.push(shapes::tube(p.density, r, r - t, l, p.top - l));
+        if p.fore_capped {
+            v.push(shapes::tube(p.density, r - t, 0.0, t, p.top - l));
+        }
     }
     v
 }
@@ -527,15 +545,28 @@ fn read_children(
                 };
                 let rc = outer_r + yc;
                 d.fins.push(f.clone());
-                (
-                    vec![MassElem {
-                        m,
-                        x: ctop + xc,
-                        ka2: rc * rc,
-                        kt2: rc * rc / 2.0 + f.root * f.root / 12.0,
-                    }],
-                    Vec::new(),
-                )
+                let mut elems = vec![MassElem {
+                    m,
+                    x: ctop + xc,
+                    ka2: rc * rc,
+                    kt2: rc * rc / 2.0 + f.root * f.root / 12.0,
+                }];
+                // The fin tabs (a rectangle of the tab's height and length below each root, through the body
+                // tube), at the middle of the root plus OpenRocket's tab position.
+                let (tab_h, tab_l) = (
+                    num(c, "tabheight").unwrap_or(0.0),
+                    num(c, "tablength").unwrap_or(0.0),
+                );
+                if tab_h > 0.0 && tab_l > 0.0 {
+                    let r_tab = (outer_r - tab_h / 2.0).max(0.0);
+                    elems.push(MassElem {
+                        m: rho * tab_h * tab_l * f.thickness * f.count as f64,
+                        x: ctop + f.root / 2.0 + num(c, "tabposition").unwrap_or(0.0),
+                        ka2: r_tab * r_tab,
+                        kt2: r_tab * r_tab / 2.0 + tab_l * tab_l / 12.0,
+                    });
+                }
+                (elems, Vec::new())
             }
             _ => {
                 d.notes.push(format!("component <{tag}> \"{nm}\" is not read (only an override mass, if any, is kept)"));
