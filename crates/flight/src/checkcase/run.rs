@@ -104,6 +104,19 @@ pub(crate) fn sample(s: &Scenario, t: f64, y: &[f64; 13]) -> CaseSample {
 /// every output time (so every output state is a step's end, not an interpolation).
 pub fn run_case(n: u32) -> Result<CaseRun, CheckCaseError> {
     let s = scenario(n).ok_or(CheckCaseError::UnknownCase(n))?;
+    let d = s.clone();
+    fly_on_grid(s, &[], |_, t, y| derivative(&d, t, y))
+}
+
+/// Flies scenario `s` from its initial state to its duration with adaptive Dormand-Prince 5(4) (relative
+/// tolerance 1e-11), a segment ending at every output time and at every time of `breaks` (a model's
+/// discontinuities), sampling at the output times. `rhs(mid, t, y)` is the derivative, `mid` the middle of the
+/// segment being integrated (a model's phase holds over a segment).
+pub(crate) fn fly_on_grid(
+    s: Scenario,
+    breaks: &[f64],
+    rhs: impl Fn(f64, f64, &[f64; 13]) -> [f64; 13],
+) -> Result<CaseRun, CheckCaseError> {
     let solver = Solver::dopri5(1e-11, 1e-9);
     let mut y = initial_state(&s);
     let steps = (s.duration_s / OUTPUT_INTERVAL_S).round() as usize;
@@ -117,21 +130,32 @@ pub fn run_case(n: u32) -> Result<CaseRun, CheckCaseError> {
     for k in 0..steps {
         let t0 = k as f64 * OUTPUT_INTERVAL_S;
         let t1 = (k + 1) as f64 * OUTPUT_INTERVAL_S;
-        let stretch = advance(
-            &solver,
-            0.0,
-            Equations {
-                rhs: |t, y: &[f64; 13]| derivative(&s, t, y),
-                events: |_, _: &[f64; 13], _: &mut [f64]| {},
-                project: normalise,
-            },
-            t0,
-            y,
-            t1,
-            &[],
-            &mut grid,
-        )?;
-        y = stretch.out.y;
+        let mut cuts: Vec<f64> = breaks
+            .iter()
+            .copied()
+            .filter(|e| *e > t0 && *e < t1)
+            .collect();
+        cuts.push(t1);
+        let mut ta = t0;
+        for tb in cuts {
+            let mid = 0.5 * (ta + tb);
+            let stretch = advance(
+                &solver,
+                0.0,
+                Equations {
+                    rhs: |t, y: &[f64; 13]| rhs(mid, t, y),
+                    events: |_, _: &[f64; 13], _: &mut [f64]| {},
+                    project: normalise,
+                },
+                ta,
+                y,
+                tb,
+                &[],
+                &mut grid,
+            )?;
+            y = stretch.out.y;
+            ta = tb;
+        }
         samples.push(sample(&s, t1, &y));
     }
     Ok(CaseRun {

@@ -38,16 +38,14 @@
 use std::path::Path;
 
 use apogee_environment::StandardAtmosphere;
-use apogee_numerics::Solver;
 use nalgebra::Vector3;
 
 use super::daveml::{DaveMl, Table1};
-use super::run::{sample, CaseRun, OUTPUT_INTERVAL_S};
+use super::run::{fly_on_grid, CaseRun};
 use super::scenario::{AeroModel, CaseVehicle, EarthModel, EarthShape, Scenario, WindModel};
-use super::vehicle::{initial_state, kinematics};
+use super::vehicle::kinematics;
 use super::CheckCaseError;
-use crate::rigid_body::{self, normalise, FrameEffects, Loads, MassProperties, STATES};
-use crate::segment::{advance, Equations, OutputGrid};
+use crate::rigid_body::{self, FrameEffects, Loads, MassProperties, STATES};
 
 /// The time \[s\] at which the first stage is dropped and the second lit, read off sim_06 (module docs): its
 /// speed rises by 33.2 ft/s^2 on average over the step 134.0-134.1 s, against -8.7 before and 155.6 after, so
@@ -320,50 +318,9 @@ impl TwoStage {
 pub fn run_two_stage(reference_dir: &Path) -> Result<CaseRun, CheckCaseError> {
     let model = TwoStage::read(&reference_dir.join("nesc").join("models"))?;
     let s = model.scenario();
-    let solver = Solver::dopri5(1e-11, 1e-9);
-    let mut y = initial_state(&s);
-    let steps = (s.duration_s / OUTPUT_INTERVAL_S).round() as usize;
-    let mut samples = Vec::with_capacity(steps + 1);
-    samples.push(sample(&s, 0.0, &y));
-    let mut grid = OutputGrid {
-        next: f64::INFINITY,
-        dt: OUTPUT_INTERVAL_S,
-    };
-    let events = model.events();
-    for k in 0..steps {
-        let t0 = k as f64 * OUTPUT_INTERVAL_S;
-        let t1 = (k + 1) as f64 * OUTPUT_INTERVAL_S;
-        let mut cuts: Vec<f64> = events
-            .iter()
-            .copied()
-            .filter(|e| *e > t0 && *e < t1)
-            .collect();
-        cuts.push(t1);
-        let mut ta = t0;
-        for tb in cuts {
-            let phase = model.phase(0.5 * (ta + tb));
-            let stretch = advance(
-                &solver,
-                0.0,
-                Equations {
-                    rhs: |t, y: &[f64; STATES]| model.derivative(&s, phase, t, y),
-                    events: |_, _: &[f64; STATES], _: &mut [f64]| {},
-                    project: normalise,
-                },
-                ta,
-                y,
-                tb,
-                &[],
-                &mut grid,
-            )?;
-            y = stretch.out.y;
-            ta = tb;
-        }
-        samples.push(sample(&s, t1, &y));
-    }
-    Ok(CaseRun {
-        scenario: s,
-        samples,
+    let d = s.clone();
+    fly_on_grid(s, &model.events(), |mid, t, y| {
+        model.derivative(&d, model.phase(mid), t, y)
     })
 }
 
