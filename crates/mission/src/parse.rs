@@ -125,20 +125,7 @@ impl MissionSpec {
         let rail = parse_rail(&root.table("rail")?)?;
         let rocket = parse_rocket(&root.table("rocket")?)?;
         let motor = parse_motor(&root.table("motor")?)?;
-        let parachutes = root
-            .tables("parachutes")?
-            .iter()
-            .map(parse_parachute)
-            .collect::<Result<Vec<_>, _>>()?;
-        for (i, p) in parachutes.iter().enumerate() {
-            if parachutes[..i].iter().any(|q| q.name == p.name) {
-                return Err(root.error(
-                    &format!("parachutes[{i}].name"),
-                    format!("\"{}\"", p.name),
-                    "a name not used by another parachute",
-                ));
-            }
-        }
+        let parachutes = parse_parachutes(&root, "a name not used by another parachute")?;
         let stages = crate::stages::parse_stages(&root, &motor, &rocket)?;
         let simulation = match root.opt_table("simulation")? {
             None => SimulationSpec::default(),
@@ -761,7 +748,29 @@ fn parse_mount(t: &Table) -> Result<MotorSpec, MissionError> {
     Ok(m)
 }
 
-pub(crate) fn parse_parachute(t: &Table) -> Result<ParachuteSpec, MissionError> {
+/// The `[[parachutes]]` of table `t`, their names unique (`accepted` says so in the error).
+pub(crate) fn parse_parachutes(
+    t: &Table,
+    accepted: &str,
+) -> Result<Vec<ParachuteSpec>, MissionError> {
+    let parachutes = t
+        .tables("parachutes")?
+        .iter()
+        .map(parse_parachute)
+        .collect::<Result<Vec<_>, _>>()?;
+    for (i, p) in parachutes.iter().enumerate() {
+        if parachutes[..i].iter().any(|q| q.name == p.name) {
+            return Err(t.error(
+                &format!("parachutes[{i}].name"),
+                format!("\"{}\"", p.name),
+                accepted,
+            ));
+        }
+    }
+    Ok(parachutes)
+}
+
+fn parse_parachute(t: &Table) -> Result<ParachuteSpec, MissionError> {
     let name = t
         .string("name", "a name such as \"drogue\" or \"main\"")?
         .to_string();

@@ -2,7 +2,7 @@
 //! checks across them (names, separations, the air-start of each motor above a stage).
 
 use crate::error::MissionError;
-use crate::parse::{parse_motor, parse_parachute};
+use crate::parse::{parse_motor, parse_parachutes};
 use crate::parse_rocket::{parse_drag, parse_parts, Parts};
 use crate::reader::{Bound, Table};
 use crate::spec::*;
@@ -12,7 +12,7 @@ const POS: Bound = Bound::Positive;
 const NONNEG: Bound = Bound::NonNegative;
 
 /// Events a flight records for its own reasons; a stage named like one would make its events ambiguous.
-const RESERVED: &[&str] = &[
+pub(crate) const RESERVED_STAGE_NAMES: &[&str] = &[
     "main",
     "ignition",
     "liftoff",
@@ -85,13 +85,13 @@ fn parse_stage(t: &Table, rocket: &RocketSpec) -> Result<StageSpec, MissionError
         && name
             .chars()
             .all(|c| c.is_ascii_alphanumeric() || c == '_' || c == '-');
-    if !valid || RESERVED.contains(&name.as_str()) {
+    if !valid || RESERVED_STAGE_NAMES.contains(&name.as_str()) {
         return Err(t.error(
             "name",
             format!("\"{name}\""),
             format!(
                 "a name of letters, digits, '_' and '-', other than {}",
-                RESERVED.join(", ")
+                RESERVED_STAGE_NAMES.join(", ")
             ),
         ));
     }
@@ -164,20 +164,7 @@ fn parse_stage(t: &Table, rocket: &RocketSpec) -> Result<StageSpec, MissionError
             "the drag of the stack while this stage is its bottom one (a coefficient, a Mach,Cd CSV file or a table); it can be left out when [rocket.drag] has estimate = true, and is then estimated from the stack's geometry",
         ));
     };
-    let parachutes = t
-        .tables("parachutes")?
-        .iter()
-        .map(parse_parachute)
-        .collect::<Result<Vec<_>, _>>()?;
-    for (i, p) in parachutes.iter().enumerate() {
-        if parachutes[..i].iter().any(|q| q.name == p.name) {
-            return Err(t.error(
-                &format!("parachutes[{i}].name"),
-                format!("\"{}\"", p.name),
-                "a name not used by another of the stage's parachutes",
-            ));
-        }
-    }
+    let parachutes = parse_parachutes(t, "a name not used by another of the stage's parachutes")?;
     let stage = StageSpec {
         name,
         mass_kg: t.quantity("mass", D::Mass, POS)?,

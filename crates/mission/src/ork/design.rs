@@ -322,20 +322,6 @@ fn part_mass(p: &Part) -> Vec<MassElem> {
             p.len,
             p.top,
         )),
-        _ if p.filled => {
-            // A filled nose or transition: the solid of revolution of its profile.
-            let (len, shape) = (p.len, p.shape.unwrap_or(Shape::Conical));
-            let profile = |x: f64| {
-                if p.kind == "nose" {
-                    shape.radius(x, len, ra)
-                } else if rf <= ra {
-                    rf + shape.radius(x, len, ra - rf)
-                } else {
-                    ra + shape.radius(len - x, len, rf - ra)
-                }
-            };
-            v.push(shapes::solid_of_revolution(p.density, len, p.top, profile));
-        }
         _ => {
             let (len, shape) = (p.len, p.shape.unwrap_or(Shape::Conical));
             let profile = |x: f64| {
@@ -347,7 +333,12 @@ fn part_mass(p: &Part) -> Vec<MassElem> {
                     ra + shape.radius(len - x, len, rf - ra)
                 }
             };
-            v.push(shapes::shell(p.density, p.thickness, len, p.top, profile));
+            // A filled nose or transition is the solid of revolution of its profile.
+            v.push(if p.filled {
+                shapes::solid_of_revolution(p.density, len, p.top, profile)
+            } else {
+                shapes::shell(p.density, p.thickness, len, p.top, profile)
+            });
         }
     }
     // A shoulder's cap: a disc of its wall thickness closing its far end (OpenRocket's "capped" shoulder).

@@ -293,18 +293,8 @@ pub(crate) fn plan(d: &Design, cfg: Option<&str>, notes: &mut Vec<String>) -> Op
 /// A stage's name in the mission: its name as a slug, unique, and not one of the flight's own event names.
 pub(crate) fn stage_name(d: &Design, k: usize) -> String {
     let base = slug(&d.stage_names[k]).to_ascii_lowercase();
-    let reserved = [
-        "main",
-        "ignition",
-        "liftoff",
-        "rail_exit",
-        "burnout",
-        "apogee",
-        "landing",
-        "separation",
-    ];
     let taken = |name: &str, upto: usize| {
-        reserved.contains(&name)
+        crate::stages::RESERVED_STAGE_NAMES.contains(&name)
             || (0..upto).any(|j| slug(&d.stage_names[j]).to_ascii_lowercase() == name)
     };
     if !taken(&base, k) {
