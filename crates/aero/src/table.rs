@@ -663,5 +663,6 @@ fn normal_at(b: &Barrowman, normal: &NormalInput<'_>, mach: f64, alpha: f64) -> 
     }
 }
 
+mod attached;
 #[cfg(test)]
 mod tests;

@@ -98,7 +98,7 @@ fn a_separation_conserves_mass_and_momentum() {
     let v = Vector3::new(5.0, 1.0, 140.0);
     let parts = split(&m.vehicle, stage, t, r, v, Some((q, [0.0, 0.3, 0.1])));
     let (ru, vu) = parts.upper;
-    let (rs, vs) = parts.spent;
+    let (rs, vs) = parts.spent[0];
     let momentum = stack.mass_kg * v;
     let shared = upper.mass_kg * vu + spent.mass_kg * vs;
     assert!((momentum - shared).norm() < 1e-9 * momentum.norm());

@@ -239,8 +239,26 @@ pub struct Stage {
     pub spent: Vehicle,
     /// The spent stage's forward end aft of the nose tip of the vehicle it leaves \[m\].
     pub spent_offset_m: f64,
+    /// How many identical bodies leave (1 for a stage; a set of parallel boosters, evenly spaced on a ring).
+    pub spent_count: u32,
+    /// Radius of the ring their axes sit on (0 for a stage, on the axis) \[m\].
+    pub spent_radius_m: f64,
     /// The spent stage's own recovery.
     pub spent_parachutes: Vec<Parachute>,
+}
+
+impl Stage {
+    /// The names of the bodies the separation releases: the stage's, or `<name>_1` ... `<name>_N` for a set
+    /// of several.
+    pub fn body_names(&self) -> Vec<String> {
+        if self.spent_count <= 1 {
+            vec![self.name.clone()]
+        } else {
+            (1..=self.spent_count)
+                .map(|i| format!("{}_{i}", self.name))
+                .collect()
+        }
+    }
 }
 
 /// How to integrate and what to write.

@@ -7,6 +7,10 @@
 //! sec. 5/4): because the centres of mass of the parts average to the stack's, their linear momenta add up to
 //! the stack's. The body flying on keeps the stack's attitude and rate; the spent stage flies on as a point mass
 //! (3-DOF) with its own drag and recovery, the model in which apogee flies every descent.
+//!
+//! A set of N parallel boosters leaves as N bodies, each at its own centre of mass on the ring of radius R about
+//! the stack's axis (at roll angles 2 pi k / N from the body y axis); their offsets sum to zero, so the momenta
+//! still add up to the stack's.
 
 use nalgebra::Vector3;
 
@@ -16,13 +20,13 @@ use crate::dynamics::rotation;
 use crate::mission::Stage;
 use crate::recorder::Recorder;
 
-/// The positions and velocities of the two bodies a separation makes.
-#[derive(Debug, Clone, Copy)]
+/// The positions and velocities of the bodies a separation makes.
+#[derive(Debug, Clone)]
 pub struct Parts {
     /// The body flying on: its centre of mass and velocity.
     pub upper: (Vector3<f64>, Vector3<f64>),
-    /// The spent stage.
-    pub spent: (Vector3<f64>, Vector3<f64>),
+    /// The spent stage, or each of a set of boosters.
+    pub spent: Vec<(Vector3<f64>, Vector3<f64>)>,
 }
 
 /// Where the two bodies of a separation at flight time `t` start, from the stack's centre of mass `r`, velocity
@@ -36,10 +40,11 @@ pub fn split(
     v: Vector3<f64>,
     attitude: Option<([f64; 4], [f64; 3])>,
 ) -> Parts {
+    let n = stage.spent_count.max(1) as usize;
     let Some((q, w)) = attitude else {
         return Parts {
             upper: (r, v),
-            spent: (r, v),
+            spent: vec![(r, v); n],
         };
     };
     let mut y = [0.0; crate::dynamics::ASCENT_STATES];
@@ -51,9 +56,17 @@ pub fn split(
     // Airframe positions grow toward the tail, body x toward the nose.
     let d_upper = axis * (cg - stage.upper.mass_state(t).cg_m);
     let d_spent = axis * (cg - (stage.spent_offset_m + stage.spent.mass_state(t).cg_m));
+    let spent = (0..n)
+        .map(|k| {
+            let phi = std::f64::consts::TAU * k as f64 / n as f64;
+            let radial = rot * Vector3::new(0.0, phi.cos(), phi.sin()) * stage.spent_radius_m;
+            let d = d_spent + radial;
+            (r + d, v + w_world.cross(&d))
+        })
+        .collect();
     Parts {
         upper: (r + d_upper, v + w_world.cross(&d_upper)),
-        spent: (r + d_spent, v + w_world.cross(&d_spent)),
+        spent,
     }
 }
 
@@ -76,47 +89,49 @@ impl<'a> Body<'a> {
         let stage = &stages[0];
         let parts = split(self.vehicle, stage, t, r, v, attitude);
         let (ru, vu) = parts.upper;
-        let (rs, vs) = parts.spent;
         self.rec
             .event(&format!("{}_separation", stage.name), t, &ru, &vu);
-        let mut spent = Body {
-            m: self.m,
-            name: stage.name.clone(),
-            vehicle: &stage.spent,
-            parachutes: &stage.spent_parachutes,
-            stages: &[],
-            released: Vec::new(),
-            phase: FlightPhase::Canopy {
-                t,
-                y: [rs.x, rs.y, rs.z, vs.x, vs.y, vs.z],
-            },
-            rec: Recorder::new(self.m),
-            chutes: Deployments::new(&stage.spent_parachutes),
-            burnout_done: t >= stage.spent.burnout_s() - 1e-12,
-            ignition_done: true,
-            apogee_reached: self.apogee_reached,
-            h_next: 0.0,
-            diag: self.diag,
-        };
         // The stage's motor events so far are its own history too (its recovery may count from its burnout).
         let own = [
             stage.spent.motor_event("ignition"),
             stage.spent.motor_event("burnout"),
         ];
-        spent.rec.events.extend(
-            self.rec
-                .events
-                .iter()
-                .filter(|e| own.contains(&e.name))
-                .cloned(),
-        );
-        spent.rec.event("separation", t, &rs, &vs);
-        self.released.push(spent);
+        for (name, (rs, vs)) in stage.body_names().into_iter().zip(parts.spent) {
+            let mut spent = Body {
+                m: self.m,
+                name,
+                vehicle: &stage.spent,
+                parachutes: &stage.spent_parachutes,
+                stages: &[],
+                released: Vec::new(),
+                phase: FlightPhase::Canopy {
+                    t,
+                    y: [rs.x, rs.y, rs.z, vs.x, vs.y, vs.z],
+                },
+                rec: Recorder::new(self.m),
+                chutes: Deployments::new(&stage.spent_parachutes),
+                burnout_done: t >= stage.spent.burnout_s() - 1e-12,
+                ignition_done: true,
+                apogee_reached: self.apogee_reached,
+                h_next: 0.0,
+                diag: self.diag,
+            };
+            spent.rec.events.extend(
+                self.rec
+                    .events
+                    .iter()
+                    .filter(|e| own.contains(&e.name))
+                    .cloned(),
+            );
+            spent.rec.event("separation", t, &rs, &vs);
+            self.released.push(spent);
+        }
         self.vehicle = &stage.upper;
         self.stages = &stages[1..];
         self.burnout_done = t >= self.vehicle.burnout_s() - 1e-12;
-        // The motor above lights at its own time (recorded when it comes, see `burn_out_if_due`).
-        self.ignition_done = self.burnout_done;
+        // The motor above lights at its own time (recorded when it comes, see `burn_out_if_due`); a core that
+        // was burning when its boosters left has had its ignition.
+        self.ignition_done = self.burnout_done || self.vehicle.ignition_s() < t - 1e-9;
         (ru, vu)
     }
 }

@@ -75,10 +75,12 @@ fn read_cd(
     }
 }
 
-/// The top stage's nose and the reference diameter of an airframe that has it.
+/// The nose of an airframe that has one (the top stage's, a pod's), its reference diameter when given (else its
+/// largest), and the length for its skin friction's Reynolds number when not its own (a pod's: the rocket's).
 pub(crate) struct AirframeSource<'s> {
-    pub nose: &'s NoseSpec,
+    pub nose: Option<&'s NoseSpec>,
     pub reference_diameter_m: Option<f64>,
+    pub reynolds_length_m: Option<f64>,
 }
 
 /// Body tubes, transitions and fins of one stage, its positions `offset_m` aft of the nose tip.
@@ -146,7 +148,7 @@ pub(crate) fn aero_table(
     let aero_key = || {
         format!(
             "{:?}|{:?}|{:?}|{:?}|{:?}|{:?}|{}",
-            source.map(|s| (s.nose, s.reference_diameter_m)),
+            source.map(|s| (s.nose, s.reference_diameter_m, s.reynolds_length_m)),
             parts,
             drag_spec,
             rasaero_source,
@@ -156,7 +158,7 @@ pub(crate) fn aero_table(
         )
     };
     cached(cache.map(|c| &c.aero), aero_key, || {
-        let mut components = body_components(source.map(|s| s.nose), parts);
+        let mut components = body_components(source.and_then(|s| s.nose), parts);
         let max_d = components
             .iter()
             .map(|c| match c {
@@ -252,6 +254,7 @@ pub(crate) fn aero_table(
                     nozzle_exit_diameter_m: est.nozzle_exit_diameter_m.or(nozzle_exit_diameter_m),
                     altitude_m: spec.site.elevation_m,
                     launch_guides: est.launch_guides.iter().map(launch_guides).collect(),
+                    reynolds_length_m: source.and_then(|s| s.reynolds_length_m),
                     ..BuildupOptions::default()
                 };
                 let buildup = DragBuildup::new(&airframe, &options);

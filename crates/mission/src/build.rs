@@ -1,7 +1,7 @@
 //! Building a validated spec into the models a flight needs. Files the spec names (thrust curve, drag tables)
 //! are read here, once.
 
-use crate::aero_build::{aero_table, AirframeParts, AirframeSource};
+use crate::aero_build::{aero_table, aft_end, AirframeParts, AirframeSource};
 use crate::cache::cached;
 pub use crate::cache::BuildCache;
 use crate::error::MissionError;
@@ -185,6 +185,13 @@ fn build_with(spec: &MissionSpec, cache: Option<&BuildCache>) -> Result<Mission,
         .iter()
         .flat_map(|st| ["separation", "burnout", "ignition"].map(|e| format!("{}_{e}", st.name)))
         .chain((!spec.stages.is_empty()).then(|| "ignition".to_string()))
+        .chain(
+            std::iter::once(&spec.rocket.pods)
+                .chain(spec.stages.iter().map(|s| &s.pods))
+                .flatten()
+                .filter(|p| p.separation != SeparationSpec::Never)
+                .map(|p| format!("{}_separation", p.name)),
+        )
         .collect();
     let parachutes = build_parachutes(
         spec,
@@ -198,6 +205,7 @@ fn build_with(spec: &MissionSpec, cache: Option<&BuildCache>) -> Result<Mission,
     } else {
         crate::staging::build_stages(spec, vehicle, cache)?
     };
+    let (vehicle, stages) = crate::staging::boosters(spec, vehicle, stages, cache)?;
     if rail.buttons_m[1] > vehicle.aft_nozzle_m() + 1e-9 {
         return Err(model_err(spec, "rail.buttons", format!("the aft button at {} m is behind the nozzle exit at {} m; buttons must be on the airframe", rail.buttons_m[1], vehicle.aft_nozzle_m())));
     }
@@ -390,8 +398,9 @@ fn build_atmosphere(spec: &MissionSpec) -> Result<(Atmosphere, Option<Profile>),
 fn build_vehicle(spec: &MissionSpec, cache: Option<&BuildCache>) -> Result<Vehicle, MissionError> {
     let r = &spec.rocket;
     let source = AirframeSource {
-        nose: &r.nose,
+        nose: Some(&r.nose),
         reference_diameter_m: r.reference_diameter_m,
+        reynolds_length_m: None,
     };
     let parts = [AirframeParts {
         offset_m: 0.0,
@@ -411,9 +420,19 @@ fn build_vehicle(spec: &MissionSpec, cache: Option<&BuildCache>) -> Result<Vehic
         cache,
     )?;
     let mounts = mounts(spec, &spec.motor, "motor", 0.0, cache)?;
+    let length = r.nose.length_m.max(aft_end(&parts[0]));
+    let pods = crate::pod_build::pod_sets(
+        spec,
+        &r.pods,
+        "rocket",
+        0.0,
+        table.reference_diameter_m(),
+        length,
+        cache,
+    )?;
     let mut aero = Aerodynamics::from_shared(table);
     aero.drag_scale = r.drag_scale;
-    Vehicle::with_mounts(
+    let rocket = Vehicle::with_mounts(
         r.mass_kg,
         r.center_of_mass_m,
         r.inertia_axial_kgm2,
@@ -421,5 +440,8 @@ fn build_vehicle(spec: &MissionSpec, cache: Option<&BuildCache>) -> Result<Vehic
         mounts,
         aero,
     )
-    .map_err(|e| model_err(spec, "motor", e))
+    .map_err(|e| model_err(spec, "motor", e))?;
+    // The pods that stay on; boosters are added to the stack on the pad (`staging::boosters`).
+    let stay: Vec<_> = pods.iter().filter(|p| !p.separates()).collect();
+    crate::pod_build::carrying(spec, &rocket, &stay)
 }

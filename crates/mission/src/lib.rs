@@ -16,6 +16,8 @@ pub mod ork;
 pub mod parse;
 mod parse_rocket;
 pub mod paths;
+mod pod_build;
+mod pods;
 pub mod propellants;
 pub mod reader;
 pub mod spec;

@@ -37,8 +37,8 @@ pub(crate) fn parse_cd(t: &Table, key: &'static str) -> Result<Option<CdSource>,
     }
 }
 
-pub(crate) fn parse_rocket(t: &Table) -> Result<RocketSpec, MissionError> {
-    let nose_t = t.table("nose")?;
+/// A nose cone's table (`[rocket.nose]`, a pod's `nose`).
+pub(crate) fn parse_nose(nose_t: &Table) -> Result<NoseSpec, MissionError> {
     let shape_name = nose_t
         .opt_choice(
             "shape",
@@ -76,6 +76,11 @@ pub(crate) fn parse_rocket(t: &Table) -> Result<RocketSpec, MissionError> {
         diameter_m: nose_t.quantity("diameter", D::Length, POS)?,
     };
     nose_t.finish(&["shape", "length", "diameter", "ogive_radius", "k", "n"])?;
+    Ok(nose)
+}
+
+pub(crate) fn parse_rocket(t: &Table) -> Result<RocketSpec, MissionError> {
+    let nose = parse_nose(&t.table("nose")?)?;
 
     let Parts {
         body_tubes,
@@ -83,6 +88,7 @@ pub(crate) fn parse_rocket(t: &Table) -> Result<RocketSpec, MissionError> {
         fins,
     } = parse_parts(t)?;
     let (drag, rasaero) = parse_drag(t, "drag")?;
+    let pods = crate::pods::parse_pods(t, drag.estimate.is_some())?;
     let r = RocketSpec {
         mass_kg: t.quantity("mass", D::Mass, POS)?,
         center_of_mass_m: t.quantity("center_of_mass", D::Length, NONNEG)?,
@@ -96,6 +102,7 @@ pub(crate) fn parse_rocket(t: &Table) -> Result<RocketSpec, MissionError> {
         drag,
         rasaero,
         drag_scale: t.quantity_or("drag_scale", D::Dimensionless, POS, 1.0)?,
+        pods,
     };
     t.finish(&[
         "drag_scale",
@@ -109,6 +116,7 @@ pub(crate) fn parse_rocket(t: &Table) -> Result<RocketSpec, MissionError> {
         "transitions",
         "fins",
         "drag",
+        "pods",
     ])?;
     Ok(r)
 }

@@ -52,6 +52,35 @@ pub struct StageSpec {
     /// The stack's drag while this stage is its bottom one (None: estimated, when `[rocket.drag]` is).
     pub stack_drag: Option<DragSpec>,
     pub parachutes: Vec<ParachuteSpec>,
+    /// Pod sets beside the stage, positions from its forward end.
+    pub pods: Vec<PodSpec>,
+}
+
+/// A set of identical pods beside an airframe (`[[rocket.pods]]`, `[[stages.pods]]`), evenly spaced around its
+/// axis; a set that separates is a set of parallel (side) boosters.
+#[derive(Debug, Clone, Serialize, PartialEq)]
+pub struct PodSpec {
+    pub name: String,
+    pub count: u32,
+    /// From the airframe's axis to each pod's axis.
+    pub radial_position_m: f64,
+    /// Each pod's forward end aft of its airframe's (the nose tip for `[rocket]`, a stage's forward end).
+    pub position_m: f64,
+    /// One pod's structure (without its motor): mass, centre of mass from its forward end, inertias about it.
+    pub mass_kg: f64,
+    pub center_of_mass_m: f64,
+    pub inertia_axial_kgm2: f64,
+    pub inertia_transverse_kgm2: f64,
+    pub nose: Option<NoseSpec>,
+    pub body_tubes: Vec<BodyTubeSpec>,
+    pub transitions: Vec<TransitionSpec>,
+    pub fins: Vec<FinsSpec>,
+    /// Each pod's motor, lit with its airframe's motor; position from the pod's forward end.
+    pub motor: Option<MotorSpec>,
+    pub separation: SeparationSpec,
+    /// A separated pod's own drag.
+    pub drag: Option<DragSpec>,
+    pub parachutes: Vec<ParachuteSpec>,
 }
 
 #[derive(Debug, Clone, Serialize, PartialEq)]
@@ -292,6 +321,8 @@ pub struct RocketSpec {
     pub rasaero: Option<RasAeroSource>,
     /// Factor on the airframe's axial (drag) force (default 1).
     pub drag_scale: f64,
+    /// Pod sets beside the rocket's airframe, positions from the nose tip.
+    pub pods: Vec<PodSpec>,
 }
 
 #[derive(Debug, Clone, Serialize, PartialEq)]

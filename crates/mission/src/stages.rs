@@ -76,7 +76,47 @@ pub(crate) fn parse_stages(
             _ => {}
         }
     }
+    check_pods(root, rocket, &stages)?;
     Ok(stages)
+}
+
+/// Pod sets across the airframes: their names unique among the stages' and each other's (they name bodies and
+/// events), and only the bottom stage's sets separating (parallel boosters burn from the pad and leave before
+/// the stage they are on).
+fn check_pods(root: &Table, rocket: &RocketSpec, stages: &[StageSpec]) -> Result<(), MissionError> {
+    let hosts = std::iter::once(("rocket".to_string(), &rocket.pods)).chain(
+        stages
+            .iter()
+            .enumerate()
+            .map(|(i, s)| (format!("stages[{i}]"), &s.pods)),
+    );
+    let mut names: Vec<(String, String)> = stages
+        .iter()
+        .enumerate()
+        .map(|(i, s)| (s.name.clone(), format!("stages[{i}]")))
+        .collect();
+    let bottom = stages.len();
+    for (h, (host, pods)) in hosts.enumerate() {
+        for (j, pod) in pods.iter().enumerate() {
+            let field = format!("{host}.pods[{j}]");
+            if let Some((_, other)) = names.iter().find(|(n, _)| *n == pod.name) {
+                return Err(root.error(
+                    &format!("{field}.name"),
+                    format!("\"{}\"", pod.name),
+                    format!("a name not used by another stage or pod set ({other} has it)"),
+                ));
+            }
+            names.push((pod.name.clone(), field.clone()));
+            if pod.separation != SeparationSpec::Never && h != bottom {
+                return Err(root.error(
+                    &format!("{field}.separation"),
+                    "a separation",
+                    "\"never\" on a stage above another: only the bottom stage's pod sets separate (parallel boosters lit on the pad)",
+                ));
+            }
+        }
+    }
+    Ok(())
 }
 
 fn parse_stage(t: &Table, rocket: &RocketSpec) -> Result<StageSpec, MissionError> {
@@ -108,35 +148,7 @@ fn parse_stage(t: &Table, rocket: &RocketSpec) -> Result<StageSpec, MissionError
         ));
     }
     let motor = parse_motor(&t.table("motor")?)?;
-    let separation = match t.raw("separation") {
-        None => SeparationSpec::AfterBurnout { delay_s: 0.0 },
-        Some(toml::Value::String(s)) if s == "never" => SeparationSpec::Never,
-        Some(toml::Value::Table(_)) => {
-            let st = t.opt_table("separation")?.expect("checked to be a table");
-            let spec = if st.has("time") {
-                SeparationSpec::Time {
-                    time_s: st.quantity("time", D::Time, POS)?,
-                }
-            } else {
-                match st.opt_string("after")? {
-                    Some("burnout") => SeparationSpec::AfterBurnout {
-                        delay_s: st.quantity_or("delay", D::Time, NONNEG, 0.0)?,
-                    },
-                    Some(other) => {
-                        return Err(st.error(
-                            "after",
-                            format!("\"{other}\""),
-                            "\"burnout\" (the stage's own burnout), with delay = <time>",
-                        ))
-                    }
-                    None => return Err(st.error("after", "(missing)", SEPARATION)),
-                }
-            };
-            st.finish(&["after", "delay", "time"])?;
-            spec
-        }
-        Some(other) => return Err(t.error("separation", other, SEPARATION)),
-    };
+    let separation = parse_separation(t, SeparationSpec::AfterBurnout { delay_s: 0.0 })?;
     let (drag, rasaero) = parse_drag(t, "drag")?;
     if rasaero.is_some() {
         return Err(t.error(
@@ -179,6 +191,7 @@ fn parse_stage(t: &Table, rocket: &RocketSpec) -> Result<StageSpec, MissionError
         drag,
         stack_drag,
         parachutes,
+        pods: crate::pods::parse_pods(t, rocket.drag.estimate.is_some())?,
     };
     t.finish(&[
         "name",
@@ -194,8 +207,47 @@ fn parse_stage(t: &Table, rocket: &RocketSpec) -> Result<StageSpec, MissionError
         "drag",
         "stack_drag",
         "parachutes",
+        "pods",
     ])?;
     Ok(stage)
+}
+
+/// `separation` of a stage or a pod set: after its own motor's burnout and a delay, at a flight time, or never
+/// (`default` when left out).
+pub(crate) fn parse_separation(
+    t: &Table,
+    default: SeparationSpec,
+) -> Result<SeparationSpec, MissionError> {
+    let separation = match t.raw("separation") {
+        None => default,
+        Some(toml::Value::String(s)) if s == "never" => SeparationSpec::Never,
+        Some(toml::Value::Table(_)) => {
+            let st = t.opt_table("separation")?.expect("checked to be a table");
+            let spec = if st.has("time") {
+                SeparationSpec::Time {
+                    time_s: st.quantity("time", D::Time, POS)?,
+                }
+            } else {
+                match st.opt_string("after")? {
+                    Some("burnout") => SeparationSpec::AfterBurnout {
+                        delay_s: st.quantity_or("delay", D::Time, NONNEG, 0.0)?,
+                    },
+                    Some(other) => {
+                        return Err(st.error(
+                            "after",
+                            format!("\"{other}\""),
+                            "\"burnout\" (the burnout of its own motor), with delay = <time>",
+                        ))
+                    }
+                    None => return Err(st.error("after", "(missing)", SEPARATION)),
+                }
+            };
+            st.finish(&["after", "delay", "time"])?;
+            spec
+        }
+        Some(other) => return Err(t.error("separation", other, SEPARATION)),
+    };
+    Ok(separation)
 }
 
 const SEPARATION: &str = "{ after = \"burnout\", delay = <time> } (the default, with no delay), { time = <flight time> }, or \"never\"";

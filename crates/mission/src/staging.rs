@@ -11,6 +11,7 @@ use crate::aero_build::{aero_table, aft_end, AirframeParts, AirframeSource};
 use crate::build::{build_parachutes, model_err, BuildCache};
 use crate::error::MissionError;
 use crate::motor_build::mounts;
+use crate::pod_build::{carrying, pod_alone, pod_sets, with_pods, PodSet};
 use crate::spec::{MissionSpec, SeparationSpec, StageSpec};
 use apogee_flight::mass::MassPart;
 use apogee_flight::{Aerodynamics, Stage, Vehicle};
@@ -23,19 +24,8 @@ pub(crate) fn build_stages(
     cache: Option<&BuildCache>,
 ) -> Result<(Vehicle, Vec<Stage>), MissionError> {
     let r = &spec.rocket;
-    let rocket_parts = AirframeParts {
-        offset_m: 0.0,
-        body_tubes: &r.body_tubes,
-        transitions: &r.transitions,
-        fins: &r.fins,
-    };
-    // Each stage's forward end aft of the nose tip.
-    let mut offsets = Vec::with_capacity(spec.stages.len());
-    let mut end = r.nose.length_m.max(aft_end(&rocket_parts));
-    for st in &spec.stages {
-        offsets.push(end);
-        end += aft_end(&own_parts(st, 0.0));
-    }
+    let rocket_parts = rocket_parts(spec);
+    let (offsets, _) = stack_layout(spec);
 
     // configs[k]: the vehicle with the first k stages below the rocket attached; configs[0] is the rocket.
     let mut configs = vec![top];
@@ -60,8 +50,9 @@ pub(crate) fn build_stages(
                 .map(|(s, &o)| own_parts(s, o)),
         );
         let source = AirframeSource {
-            nose: &r.nose,
+            nose: Some(&r.nose),
             reference_diameter_m: r.reference_diameter_m,
+            reynolds_length_m: None,
         };
         let (drag, drag_field, drag_key) = match &st.stack_drag {
             Some(d) => (d, field.clone(), "stack_drag"),
@@ -78,6 +69,34 @@ pub(crate) fn build_stages(
             drag_key,
             cache,
         )?;
+        // The pods of the stages above ride on as part of them (their mass is in `unlit_part`), this stage's
+        // that stay on are added with it; its boosters are added to the stack on the pad (`boosters`).
+        let stack_length = offsets[i] + aft_end(&own_parts(st, 0.0));
+        let d_ref = table.reference_diameter_m();
+        let mut above = pod_sets(spec, &r.pods, "rocket", 0.0, d_ref, stack_length, cache)?;
+        for (j, s) in spec.stages[..i].iter().enumerate() {
+            above.extend(pod_sets(
+                spec,
+                &s.pods,
+                &format!("stages[{j}]"),
+                offsets[j],
+                d_ref,
+                stack_length,
+                cache,
+            )?);
+        }
+        let above: Vec<_> = above.iter().filter(|p| !p.separates()).collect();
+        let table = with_pods(spec, table, &above)?;
+        let own = pod_sets(
+            spec,
+            &st.pods,
+            &field,
+            offsets[i],
+            d_ref,
+            stack_length,
+            cache,
+        )?;
+        let own: Vec<_> = own.iter().filter(|p| !p.separates()).collect();
         let dry = MassPart::combine(&[configs[i].unlit_part(), structure.shifted(offsets[i])]);
         let mut aero = Aerodynamics::from_shared(table);
         aero.drag_scale = r.drag_scale;
@@ -98,6 +117,7 @@ pub(crate) fn build_stages(
         )
         .map_err(vehicle_err)?;
         stack.motor_stage = Some(st.name.clone());
+        let stack = carrying(spec, &stack, &own)?;
 
         // The stage alone, in its own frame.
         let table = aero_table(
@@ -121,6 +141,17 @@ pub(crate) fn build_stages(
         )
         .map_err(vehicle_err)?;
         alone.motor_stage = Some(st.name.clone());
+        let own_alone = pod_sets(
+            spec,
+            &st.pods,
+            &field,
+            0.0,
+            alone.aero.reference_diameter_m,
+            aft_end(&own_parts(st, 0.0)),
+            cache,
+        )?;
+        let own_alone: Vec<_> = own_alone.iter().filter(|p| !p.separates()).collect();
+        let alone = carrying(spec, &alone, &own_alone)?;
         let parachutes = build_parachutes(
             spec,
             &st.parachutes,
@@ -177,12 +208,104 @@ pub(crate) fn build_stages(
                 .ignited_at(ignition)
                 .map_err(|e| model_err(spec, &field_of(k), e))?,
             spent_offset_m: offsets[k - 1],
+            spent_count: 1,
+            spent_radius_m: 0.0,
             spent_parachutes: parachutes,
         });
         previous_separation = separation_s;
     }
     let stack = configs.swap_remove(n);
     Ok((stack, stages))
+}
+
+/// The top stage's (`[rocket]`) parts, positions from the nose tip.
+fn rocket_parts(spec: &MissionSpec) -> AirframeParts<'_> {
+    let r = &spec.rocket;
+    AirframeParts {
+        offset_m: 0.0,
+        body_tubes: &r.body_tubes,
+        transitions: &r.transitions,
+        fins: &r.fins,
+    }
+}
+
+/// Each stage's forward end aft of the nose tip, and the whole stack's length \[m\].
+fn stack_layout(spec: &MissionSpec) -> (Vec<f64>, f64) {
+    let mut offsets = Vec::with_capacity(spec.stages.len());
+    let mut end = spec.rocket.nose.length_m.max(aft_end(&rocket_parts(spec)));
+    for st in &spec.stages {
+        offsets.push(end);
+        end += aft_end(&own_parts(st, 0.0));
+    }
+    (offsets, end)
+}
+
+/// The stack on the pad with the bottom stage's boosters (its pod sets that separate), and the separations with
+/// theirs first, in the order they come, from the stack without them (`bottom`) and its `stages`. Each booster
+/// set lights with the bottom stage and leaves before it; the vehicle between two separations carries the sets
+/// still on.
+pub(crate) fn boosters(
+    spec: &MissionSpec,
+    bottom: Vehicle,
+    stages: Vec<Stage>,
+    cache: Option<&BuildCache>,
+) -> Result<(Vehicle, Vec<Stage>), MissionError> {
+    let (offsets, length) = stack_layout(spec);
+    let (pods, field, host_offset) = match spec.stages.last() {
+        None => (&spec.rocket.pods, "rocket".to_string(), 0.0),
+        Some(st) => (
+            &st.pods,
+            format!("stages[{}]", spec.stages.len() - 1),
+            offsets[offsets.len() - 1],
+        ),
+    };
+    if !pods.iter().any(|p| p.separation != SeparationSpec::Never) {
+        return Ok((bottom, stages));
+    }
+    let d_ref = bottom.aero.reference_diameter_m;
+    let sets = pod_sets(spec, pods, &field, host_offset, d_ref, length, cache)?;
+    let lit = bottom.ignition_s();
+    let mut timed = Vec::new();
+    for set in sets.iter().filter(|s| s.separates()) {
+        let at = match set.spec.separation {
+            SeparationSpec::AfterBurnout { delay_s } => {
+                set.mount.as_ref().map_or(lit, |m| lit + m.burnout_s()) + delay_s
+            }
+            SeparationSpec::Time { time_s } => time_s,
+            SeparationSpec::Never => continue,
+        };
+        if let Some(next) = stages.first().filter(|s| at >= s.separation_s) {
+            return Err(model_err(
+                spec,
+                &format!("{}.separation", set.field),
+                format!(
+                    "the boosters would separate at {at} s, not before the stage they are on ({} s at {} s)",
+                    next.name, next.separation_s
+                ),
+            ));
+        }
+        timed.push((at, set));
+    }
+    timed.sort_by(|a, b| a.0.total_cmp(&b.0));
+    let mut out = Vec::with_capacity(timed.len() + stages.len());
+    for (k, (at, set)) in timed.iter().enumerate() {
+        let still_on: Vec<&PodSet> = timed[k + 1..].iter().map(|(_, s)| *s).collect();
+        let (alone, parachutes) = pod_alone(spec, set, lit, cache)?;
+        out.push(Stage {
+            name: set.spec.name.clone(),
+            separation_s: *at,
+            upper: carrying(spec, &bottom, &still_on)?,
+            spent: alone,
+            spent_offset_m: set.offset_m,
+            spent_count: set.spec.count,
+            spent_radius_m: set.spec.radial_position_m,
+            spent_parachutes: parachutes,
+        });
+    }
+    let all: Vec<&PodSet> = timed.iter().map(|(_, s)| *s).collect();
+    let pad = carrying(spec, &bottom, &all)?;
+    out.extend(stages);
+    Ok((pad, out))
 }
 
 /// A stage's parts, its positions `offset_m` aft of the nose tip.

@@ -284,9 +284,14 @@ impl Study {
         })
     }
 
-    /// The spent stages of the nominal mission, in the order they separate.
+    /// The bodies the nominal mission's separations release (spent stages, each booster of a set), in the order
+    /// they separate.
     pub fn stage_names(&self) -> Vec<String> {
-        self.nominal.stages.iter().map(|s| s.name.clone()).collect()
+        self.nominal
+            .stages
+            .iter()
+            .flat_map(|s| s.body_names())
+            .collect()
     }
 
     /// The spent stages' landing columns of flights.csv ([`BODY_LANDING_COLUMNS`] per stage).
@@ -327,7 +332,7 @@ impl Study {
             summary: vec![
                 f64::NAN;
                 SUMMARY_COLUMNS.len()
-                    + BODY_LANDING_COLUMNS.len() * self.nominal.stages.len()
+                    + BODY_LANDING_COLUMNS.len() * self.stage_names().len()
             ],
             grid: vec![f64::NAN; self.grid.len() * GRID_VARIABLES.len()],
         };
@@ -404,8 +409,8 @@ fn summary_row(f: &apogee_flight::Flight, stages: &[apogee_flight::Stage]) -> Ve
         s.landing.latitude_deg,
         s.landing.longitude_deg,
     ];
-    for stage in stages {
-        match s.bodies.iter().find(|b| b.name == stage.name) {
+    for name in stages.iter().flat_map(|st| st.body_names()) {
+        match s.bodies.iter().find(|b| b.name == name) {
             Some(b) => row.extend([b.landing.east_m, b.landing.north_m, b.landing.distance_m]),
             None => row.extend([f64::NAN; BODY_LANDING_COLUMNS.len()]),
         }

@@ -57,6 +57,17 @@ impl FrictionModel {
         ) * self.friction_area_over_reference
     }
 
+    /// The model of this airframe with `count` bodies of model `other` attached beside it (pods): their
+    /// friction areas add, on this airframe's Reynolds length and finish (OpenRocket sums the friction of every
+    /// component on one Reynolds number, Niskanen 2013, sec. 3.4.1, eq. 3.85).
+    pub fn with_attached(&self, other: &FrictionModel, count: f64) -> FrictionModel {
+        FrictionModel {
+            friction_area_over_reference: self.friction_area_over_reference
+                + count * other.friction_area_over_reference,
+            ..*self
+        }
+    }
+
     /// dC_D at `mach` in the flight's air (speed of sound, kinematic viscosity) relative to the table's air:
     /// add it to the table's zero-lift drag. Zero in the table's own air; NaN in, NaN out.
     #[inline]

@@ -74,6 +74,10 @@ pub struct BuildupOptions {
     /// Partially laminar boundary layer below the critical Reynolds number (OpenRocket's
     /// "perfect finish"); default false: fully turbulent, as the documentation assumes.
     pub partially_laminar: bool,
+    /// Length for the Reynolds number and the roughness limit, m; `None` for the airframe's own. A pod's
+    /// drag uses the whole rocket's length, as OpenRocket evaluates one Reynolds number for every component
+    /// (Niskanen 2013, sec. 3.4.1).
+    pub reynolds_length_m: Option<f64>,
 }
 
 impl Default for BuildupOptions {
@@ -86,6 +90,7 @@ impl Default for BuildupOptions {
             air: None,
             launch_guides: Vec::new(),
             partially_laminar: false,
+            reynolds_length_m: None,
         }
     }
 }
@@ -272,7 +277,10 @@ impl DragBuildup {
             .collect();
         DragBuildup {
             reference_area,
-            length,
+            length: match options.reynolds_length_m {
+                Some(l) if l.is_finite() && l > 0.0 => l,
+                _ => length,
+            },
             roughness: options.finish.roughness_m(),
             partially_laminar: options.partially_laminar,
             air,
