@@ -175,17 +175,30 @@ pub(crate) fn aero_table(
             })
             .fold(0.0, f64::max);
         let ref_d = source.and_then(|s| s.reference_diameter_m).unwrap_or(max_d);
+        if !(ref_d > 0.0) {
+            return Err(model_err(
+                spec,
+                field,
+                "no body to take a reference diameter from: a nose, body tube or transition, or reference_diameter",
+            ));
+        }
         // The body profile without fins, to find the body diameter at each fin set.
-        let body_only =
-            Airframe::new(ref_d, components.clone()).map_err(|e| geometry_err(spec, e))?;
+        let body_only = if components.is_empty() {
+            None
+        } else {
+            Some(Airframe::new(ref_d, components.clone()).map_err(|e| geometry_err(spec, e))?)
+        };
         for (offset, f) in parts
             .iter()
             .flat_map(|p| p.fins.iter().map(|f| (p.offset_m, f)))
         {
             let x = offset + f.position_m;
-            let body_d = f
-                .body_diameter_m
-                .unwrap_or_else(|| 2.0 * body_only.radius_at(x + 0.5 * f.root_chord_m));
+            // Fins with no body (a pod of fins alone) stand alone: body diameter 0.
+            let body_d = f.body_diameter_m.unwrap_or_else(|| {
+                body_only
+                    .as_ref()
+                    .map_or(0.0, |b| 2.0 * b.radius_at(x + 0.5 * f.root_chord_m))
+            });
             components.push(Component::Fins {
                 count: f.count,
                 root_chord_m: f.root_chord_m,

@@ -102,8 +102,10 @@ fn validation_errors_name_the_component_and_field() {
     let e = Airframe::new(f64::NAN, vec![nose()]).unwrap_err();
     assert!(e.to_string().contains("finite"), "{e}");
 
-    let e = Airframe::new(0.1, vec![fins_with(0.1, 4, 0.0)]).unwrap_err();
+    let e = Airframe::new(0.1, vec![]).unwrap_err();
     assert!(e.to_string().starts_with("components ="), "{e}");
+    // Fins alone (a pod of fins on a boom) are an airframe; a negative body diameter is not.
+    assert!(Airframe::new(0.1, vec![fins_with(0.1, 4, 0.0)]).is_ok());
 
     let bad_nose = Component::Nose {
         shape: NoseShape::Parabolic { k: 2.0 },

@@ -48,14 +48,12 @@ pub(crate) fn validate(
     components: &[Component],
 ) -> Result<(), AeroError> {
     positive("reference_diameter_m".to_string(), reference_diameter_m)?;
-    if !components.iter().any(Component::is_body) {
+    // A body, or fins alone (a pod of fins on a boom, whose body is not modelled: body diameter 0).
+    if components.is_empty() {
         return Err(AeroError::geometry(
             "components",
-            format!(
-                "{} component(s), none of them a body component",
-                components.len()
-            ),
-            "must contain at least one nose, body tube or transition",
+            "0 component(s)",
+            "must contain at least one nose, body tube, transition or fin set",
         ));
     }
     for (i, c) in components.iter().enumerate() {
@@ -131,7 +129,8 @@ pub(crate) fn validate(
                     ));
                 }
                 non_negative(f("thickness_m"), *thickness_m)?;
-                positive(f("body_diameter_m"), *body_diameter_m)?;
+                // 0 for fins standing alone, with no body between them.
+                non_negative(f("body_diameter_m"), *body_diameter_m)?;
                 non_negative(f("position_m"), *position_m)?;
             }
         }

@@ -101,6 +101,9 @@ pub(crate) struct Motor {
     pub digest: Option<String>,
 }
 
+/// A separation event: the default (event, delay) and the per-configuration ones (configuration, event, delay).
+pub(crate) type Separation = ((String, f64), Vec<(String, String, f64)>);
+
 /// Everything read from the rocket tree.
 #[derive(Debug, Default)]
 pub(crate) struct Design {
@@ -123,7 +126,9 @@ pub(crate) struct Design {
     pub stage_tops: Vec<f64>,
     /// Each stage's separation: its default (event, delay) and its per-configuration ones (configuration,
     /// event, delay).
-    pub separations: Vec<((String, f64), Vec<(String, String, f64)>)>,
+    pub separations: Vec<Separation>,
+    /// Pod sets and parallel stages, each its own design.
+    pub pods: Vec<super::pods::Pod>,
     /// The stage whose components are being read.
     pub(crate) current_stage: usize,
     pub(crate) mounts: usize,
@@ -142,7 +147,7 @@ impl Design {
     }
 }
 
-struct Inner<'a, 'i> {
+pub(crate) struct Inner<'a, 'i> {
     node: Node<'a, 'i>,
     part: usize,
     stage: usize,
@@ -160,51 +165,78 @@ pub(crate) fn read(rocket: Node) -> Design {
         d.stages += 1;
         d.stage_names.push(name(*stage));
         d.stage_tops.push(x);
-        let configs = stage
-            .children()
-            .filter(|c| c.is_element() && c.tag_name().name() == "separationconfiguration")
-            .filter_map(|c| {
-                Some((
-                    c.attribute("configid")?.to_string(),
-                    text(c, "separationevent")
-                        .unwrap_or("ejection")
-                        .to_ascii_lowercase(),
-                    num(c, "separationdelay").unwrap_or(0.0),
-                ))
-            })
-            .collect();
-        d.separations.push((
-            (
-                text(*stage, "separationevent")
+        d.separations.push(separation_of(*stage));
+        x = read_body_parts(&mut d, *stage, k, x, &mut inner);
+    }
+    read_inner(&mut d, inner);
+    super::overrides::apply_stage_overrides(&mut d, &stage_nodes, x);
+    d
+}
+
+/// A stage's or parallel stage's separation: its default (event, delay) and its per-configuration ones
+/// (configuration, event, delay).
+pub(crate) fn separation_of(stage: Node) -> Separation {
+    let configs = stage
+        .children()
+        .filter(|c| c.is_element() && c.tag_name().name() == "separationconfiguration")
+        .filter_map(|c| {
+            Some((
+                c.attribute("configid")?.to_string(),
+                text(c, "separationevent")
                     .unwrap_or("ejection")
                     .to_ascii_lowercase(),
-                num(*stage, "separationdelay").unwrap_or(0.0),
-            ),
-            configs,
-        ));
-        for c in elements(*stage) {
-            let tag = c.tag_name().name();
-            if !matches!(tag, "nosecone" | "bodytube" | "transition") {
-                d.notes.push(format!(
-                    "stage component <{tag}> \"{}\" is not read",
-                    name(c)
-                ));
-                continue;
-            }
-            let len = num(c, "length").unwrap_or(0.0);
-            let (method, off) = placement(c, "after");
-            let top = fore_end(&method, off, len, 0.0, 0.0, x);
-            let mut part = read_part(c, tag, top, len);
-            part.stage = k;
-            x = top + len;
-            d.parts.push(part);
-            inner.push(Inner {
-                node: c,
-                part: d.parts.len() - 1,
-                stage: k,
-            });
+                num(c, "separationdelay").unwrap_or(0.0),
+            ))
+        })
+        .collect();
+    (
+        (
+            text(stage, "separationevent")
+                .unwrap_or("ejection")
+                .to_ascii_lowercase(),
+            num(stage, "separationdelay").unwrap_or(0.0),
+        ),
+        configs,
+    )
+}
+
+/// Reads the body parts of `container` (a stage, a pod set) in sequence from `x` as stage `k`, noting the
+/// components that are not body parts; returns the aft end, and adds each part's node to `inner`.
+pub(crate) fn read_body_parts<'a, 'i>(
+    d: &mut Design,
+    container: Node<'a, 'i>,
+    k: usize,
+    mut x: f64,
+    inner: &mut Vec<Inner<'a, 'i>>,
+) -> f64 {
+    for c in elements(container) {
+        let tag = c.tag_name().name();
+        if !matches!(tag, "nosecone" | "bodytube" | "transition") {
+            d.notes.push(format!(
+                "stage component <{tag}> \"{}\" is not read",
+                name(c)
+            ));
+            continue;
         }
+        let len = num(c, "length").unwrap_or(0.0);
+        let (method, off) = placement(c, "after");
+        let top = fore_end(&method, off, len, 0.0, 0.0, x);
+        let mut part = read_part(c, tag, top, len);
+        part.stage = k;
+        x = top + len;
+        d.parts.push(part);
+        inner.push(Inner {
+            node: c,
+            part: d.parts.len() - 1,
+            stage: k,
+        });
     }
+    x
+}
+
+/// Resolves the parts' `auto` radii, then reads what each part holds (fins, inner tubes and their motors,
+/// recovery, masses) with OpenRocket's mass overrides.
+pub(crate) fn read_inner(d: &mut Design, inner: Vec<Inner>) {
     resolve_radii(&mut d.parts);
     for i in inner {
         d.current_stage = i.stage;
@@ -212,14 +244,14 @@ pub(crate) fn read(rocket: Node) -> Design {
         let own = part_mass(&p);
         let inner_r = p.aft_r.unwrap_or(0.0).max(p.fore_r.unwrap_or(0.0)) - p.thickness;
         let kids = read_children(
-            &mut d,
+            d,
             i.node,
             p.top,
             p.len,
             inner_r.max(0.0),
             p.aft_r.unwrap_or(0.0),
         );
-        super::mounts::mount(&mut d, i.node, p.top, p.len);
+        super::mounts::mount(d, i.node, p.top, p.len);
         let elems = super::overrides::apply_overrides(
             i.node,
             p.top,
@@ -232,11 +264,9 @@ pub(crate) fn read(rocket: Node) -> Design {
             .extend(std::iter::repeat_n(i.stage, elems.len()));
         d.mass.extend(elems);
     }
-    super::overrides::apply_stage_overrides(&mut d, &stage_nodes, x);
-    d
 }
 
-fn elements<'a, 'i>(n: Node<'a, 'i>) -> impl Iterator<Item = Node<'a, 'i>> {
+pub(crate) fn elements<'a, 'i>(n: Node<'a, 'i>) -> impl Iterator<Item = Node<'a, 'i>> {
     child(n, "subcomponents")
         .into_iter()
         .flat_map(|s| s.children().filter(|c| c.is_element()))
@@ -392,6 +422,7 @@ fn read_children(
             "masscomponent" | "parachute" | "streamer" | "shockcord" => {
                 num(c, "packedlength").unwrap_or(0.0)
             }
+            "podset" | "parallelstage" => super::pods::pod_length(c),
             _ => num(c, "length").unwrap_or(0.0),
         };
         let (method, off) = placement(c, "top");
@@ -450,6 +481,10 @@ fn read_children(
                 if let (Some(od), Some(h)) = (num(c, "outerdiameter"), num(c, "height")) {
                     d.button_sizes.push((od, h));
                 }
+                (Vec::new(), Vec::new())
+            }
+            "podset" | "parallelstage" => {
+                super::pods::read_pod(d, c, ctop, outer_r);
                 (Vec::new(), Vec::new())
             }
             "masscomponent" => (

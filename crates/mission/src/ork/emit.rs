@@ -279,8 +279,30 @@ pub(crate) fn mission(
         below.as_deref(),
         &mut notes,
     );
+    // The pod sets on the top stage (on the whole rocket when flattened), then the stages with theirs.
+    let mut taken: Vec<String> = (0..d.stages)
+        .map(|k| super::staged::stage_name(&d, k))
+        .collect();
+    let top_pods: Vec<_> = d
+        .pods
+        .iter()
+        .filter(|p| plan.is_none() || p.stage == 0)
+        .collect();
+    super::pods::write_pods(
+        &mut s,
+        "rocket",
+        &top_pods,
+        0.0,
+        plan.is_none() || d.stages <= 1,
+        cfg,
+        options,
+        &mut taken,
+        &mut notes,
+    );
     if let Some(plan) = &plan {
-        super::staged::write_stages(&mut s, &d, plan, &motors, cfg, options, &mut notes);
+        super::staged::write_stages(
+            &mut s, &d, plan, &motors, cfg, options, &mut taken, &mut notes,
+        );
     }
     let _ = writeln!(s, "[simulation]\nintegrator = \"adaptive\"");
     // What is written must read back: a value the mission file cannot hold (NaN, infinite) is the design's
@@ -463,7 +485,7 @@ pub(crate) fn write_airframe(
     }
 }
 
-fn write_nose_shape(
+pub(crate) fn write_nose_shape(
     s: &mut String,
     shape: Option<Shape>,
     name: &str,

@@ -14,6 +14,7 @@ mod fins;
 mod motors;
 mod mounts;
 mod overrides;
+mod pods;
 mod shapes;
 mod staged;
 mod xml;

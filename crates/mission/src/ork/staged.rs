@@ -489,6 +489,7 @@ pub(crate) fn write_stages(
     motors: &[Option<StageMotor>],
     cfg: Option<&str>,
     options: &ImportOptions,
+    taken: &mut Vec<String>,
     notes: &mut Vec<String>,
 ) {
     for k in 1..d.stages {
@@ -540,6 +541,18 @@ pub(crate) fn write_stages(
             motors.get(k).cloned().flatten().and_then(|m| m.motor.delay),
             &format!("{name}_burnout"),
             below.as_deref(),
+            notes,
+        );
+        let pods: Vec<_> = d.pods.iter().filter(|p| p.stage == k).collect();
+        super::pods::write_pods(
+            s,
+            "stages",
+            &pods,
+            top,
+            k + 1 == d.stages,
+            cfg,
+            options,
+            taken,
             notes,
         );
     }
