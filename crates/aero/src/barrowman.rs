@@ -31,6 +31,8 @@ pub enum SurfaceKind {
     Transition,
     /// A fin set.
     Fins,
+    /// A tube fin set (ring airfoils, [`crate::geometry::TubeFinSet`]).
+    TubeFins,
 }
 
 #[derive(Debug, Clone)]
@@ -160,6 +162,18 @@ impl Barrowman {
                             index,
                             kind: SurfaceKind::Fins,
                             data: SurfaceData::Fins(f),
+                        });
+                    }
+                }
+                Component::TubeFins { .. } => {
+                    if let Some(t) = c.tube_fins() {
+                        surfaces.push(LiftingSurface {
+                            index,
+                            kind: SurfaceKind::TubeFins,
+                            data: SurfaceData::Body {
+                                cn_alpha: t.cn_alpha_area() / a_ref,
+                                x_cp: t.x_cp(),
+                            },
                         });
                     }
                 }

@@ -90,6 +90,7 @@ pub(crate) struct AirframeParts<'s> {
     pub body_tubes: &'s [BodyTubeSpec],
     pub transitions: &'s [TransitionSpec],
     pub fins: &'s [FinsSpec],
+    pub tube_fins: &'s [TubeFinsSpec],
 }
 
 /// The body (nose, tubes, transitions) of an airframe in its own frame.
@@ -207,6 +208,25 @@ pub(crate) fn aero_table(
                 sweep_length_m: f.sweep_length_m,
                 cant_rad: f.cant_deg.to_radians(),
                 thickness_m: f.thickness_m,
+                body_diameter_m: body_d,
+                position_m: x,
+            });
+        }
+        for (offset, t) in parts
+            .iter()
+            .flat_map(|p| p.tube_fins.iter().map(|t| (p.offset_m, t)))
+        {
+            let x = offset + t.position_m;
+            let body_d = t.body_diameter_m.unwrap_or_else(|| {
+                body_only
+                    .as_ref()
+                    .map_or(0.0, |b| 2.0 * b.radius_at(x + 0.5 * t.length_m))
+            });
+            components.push(Component::TubeFins {
+                count: t.count,
+                length_m: t.length_m,
+                outer_diameter_m: t.outer_diameter_m,
+                inner_diameter_m: t.inner_diameter_m,
                 body_diameter_m: body_d,
                 position_m: x,
             });

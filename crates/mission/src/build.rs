@@ -407,6 +407,7 @@ fn build_vehicle(spec: &MissionSpec, cache: Option<&BuildCache>) -> Result<Vehic
         body_tubes: &r.body_tubes,
         transitions: &r.transitions,
         fins: &r.fins,
+        tube_fins: &r.tube_fins,
     }];
     let table = aero_table(
         spec,

@@ -15,6 +15,7 @@ pub(crate) struct Parts {
     pub body_tubes: Vec<BodyTubeSpec>,
     pub transitions: Vec<TransitionSpec>,
     pub fins: Vec<FinsSpec>,
+    pub tube_fins: Vec<TubeFinsSpec>,
 }
 
 pub(crate) fn parse_cd(t: &Table, key: &'static str) -> Result<Option<CdSource>, MissionError> {
@@ -86,6 +87,7 @@ pub(crate) fn parse_rocket(t: &Table) -> Result<RocketSpec, MissionError> {
         body_tubes,
         transitions,
         fins,
+        tube_fins,
     } = parse_parts(t)?;
     let (drag, rasaero) = parse_drag(t, "drag")?;
     let pods = crate::pods::parse_pods(t, drag.estimate.is_some())?;
@@ -99,6 +101,7 @@ pub(crate) fn parse_rocket(t: &Table) -> Result<RocketSpec, MissionError> {
         body_tubes,
         transitions,
         fins,
+        tube_fins,
         drag,
         rasaero,
         drag_scale: t.quantity_or("drag_scale", D::Dimensionless, POS, 1.0)?,
@@ -115,6 +118,7 @@ pub(crate) fn parse_rocket(t: &Table) -> Result<RocketSpec, MissionError> {
         "body_tubes",
         "transitions",
         "fins",
+        "tube_fins",
         "drag",
         "pods",
     ])?;
@@ -180,10 +184,30 @@ pub(crate) fn parse_parts(t: &Table) -> Result<Parts, MissionError> {
             "body_diameter",
         ])?;
     }
+    let mut tube_fins = Vec::new();
+    for f in t.tables("tube_fins")? {
+        let outer = f.quantity("outer_diameter", D::Length, POS)?;
+        let wall = f.quantity("thickness", D::Length, POS)?;
+        if 2.0 * wall >= outer {
+            return Err(f.error("thickness", wall, format!("less than half the outer diameter ({outer} m)")));
+        }
+        tube_fins.push(TubeFinsSpec {
+            count: f
+                .opt_u32("count", 1, 16)?
+                .ok_or_else(|| f.error("count", "(missing)", "a whole number from 1 to 16"))?,
+            length_m: f.quantity("length", D::Length, POS)?,
+            outer_diameter_m: outer,
+            inner_diameter_m: outer - 2.0 * wall,
+            position_m: f.quantity("position", D::Length, NONNEG)?,
+            body_diameter_m: f.opt_quantity("body_diameter", D::Length, POS)?,
+        });
+        f.finish(&["count", "length", "outer_diameter", "thickness", "position", "body_diameter"])?;
+    }
     Ok(Parts {
         body_tubes,
         transitions,
         fins,
+        tube_fins,
     })
 }
 

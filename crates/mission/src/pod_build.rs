@@ -48,6 +48,7 @@ fn pod_parts(p: &PodSpec) -> AirframeParts<'_> {
         body_tubes: &p.body_tubes,
         transitions: &p.transitions,
         fins: &p.fins,
+        tube_fins: &p.tube_fins,
     }
 }
 

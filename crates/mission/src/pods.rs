@@ -62,8 +62,14 @@ fn parse_pod(t: &Table, drag_estimated: bool) -> Result<PodSpec, MissionError> {
         body_tubes,
         transitions,
         fins,
+        tube_fins,
     } = parse_parts(t)?;
-    if nose.is_none() && body_tubes.is_empty() && transitions.is_empty() && fins.is_empty() {
+    if nose.is_none()
+        && body_tubes.is_empty()
+        && transitions.is_empty()
+        && fins.is_empty()
+        && tube_fins.is_empty()
+    {
         return Err(t.error(
             "body_tubes",
             "(missing)",
@@ -140,6 +146,7 @@ fn parse_pod(t: &Table, drag_estimated: bool) -> Result<PodSpec, MissionError> {
         body_tubes,
         transitions,
         fins,
+        tube_fins,
         motor,
         separation,
         drag,
@@ -172,6 +179,7 @@ fn parse_pod(t: &Table, drag_estimated: bool) -> Result<PodSpec, MissionError> {
         "body_tubes",
         "transitions",
         "fins",
+        "tube_fins",
         "motor",
         "separation",
         "drag",

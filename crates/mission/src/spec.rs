@@ -45,6 +45,7 @@ pub struct StageSpec {
     pub body_tubes: Vec<BodyTubeSpec>,
     pub transitions: Vec<TransitionSpec>,
     pub fins: Vec<FinsSpec>,
+    pub tube_fins: Vec<TubeFinsSpec>,
     pub motor: MotorSpec,
     pub separation: SeparationSpec,
     /// The spent stage's own drag.
@@ -75,6 +76,7 @@ pub struct PodSpec {
     pub body_tubes: Vec<BodyTubeSpec>,
     pub transitions: Vec<TransitionSpec>,
     pub fins: Vec<FinsSpec>,
+    pub tube_fins: Vec<TubeFinsSpec>,
     /// Each pod's motor, lit with its airframe's motor; position from the pod's forward end.
     pub motor: Option<MotorSpec>,
     pub separation: SeparationSpec,
@@ -224,6 +226,16 @@ pub struct TransitionSpec {
 }
 
 #[derive(Debug, Clone, Serialize, PartialEq)]
+pub struct TubeFinsSpec {
+    pub count: u32,
+    pub length_m: f64,
+    pub outer_diameter_m: f64,
+    pub inner_diameter_m: f64,
+    pub position_m: f64,
+    pub body_diameter_m: Option<f64>,
+}
+
+#[derive(Debug, Clone, Serialize, PartialEq)]
 pub struct FinsSpec {
     pub count: u32,
     pub root_chord_m: f64,
@@ -317,6 +329,7 @@ pub struct RocketSpec {
     pub body_tubes: Vec<BodyTubeSpec>,
     pub transitions: Vec<TransitionSpec>,
     pub fins: Vec<FinsSpec>,
+    pub tube_fins: Vec<TubeFinsSpec>,
     pub drag: DragSpec,
     pub rasaero: Option<RasAeroSource>,
     /// Factor on the airframe's axial (drag) force (default 1).

@@ -139,6 +139,7 @@ fn parse_stage(t: &Table, rocket: &RocketSpec) -> Result<StageSpec, MissionError
         body_tubes,
         transitions,
         fins,
+        tube_fins,
     } = parse_parts(t)?;
     if body_tubes.is_empty() && transitions.is_empty() {
         return Err(t.error(
@@ -186,6 +187,7 @@ fn parse_stage(t: &Table, rocket: &RocketSpec) -> Result<StageSpec, MissionError
         body_tubes,
         transitions,
         fins,
+        tube_fins,
         motor,
         separation,
         drag,
@@ -202,6 +204,7 @@ fn parse_stage(t: &Table, rocket: &RocketSpec) -> Result<StageSpec, MissionError
         "body_tubes",
         "transitions",
         "fins",
+        "tube_fins",
         "motor",
         "separation",
         "drag",

@@ -226,6 +226,7 @@ fn rocket_parts(spec: &MissionSpec) -> AirframeParts<'_> {
         body_tubes: &r.body_tubes,
         transitions: &r.transitions,
         fins: &r.fins,
+        tube_fins: &r.tube_fins,
     }
 }
 
@@ -315,5 +316,6 @@ fn own_parts(st: &StageSpec, offset_m: f64) -> AirframeParts<'_> {
         body_tubes: &st.body_tubes,
         transitions: &st.transitions,
         fins: &st.fins,
+        tube_fins: &st.tube_fins,
     }
 }

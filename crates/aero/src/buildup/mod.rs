@@ -148,6 +148,8 @@ pub struct DragBuildup {
     fin_profile: FinProfile,
     /// Launch guides: (total area, l/d).
     guides: Vec<(f64, f64)>,
+    /// Tube fin sets (their pressure drag; their friction is in `friction_area`).
+    tube_fins: Vec<crate::geometry::TubeFinSet>,
 }
 
 impl DragBuildup {
@@ -203,7 +205,15 @@ impl DragBuildup {
         }
         let body_wet = (airframe.wetted_area() - fin_wet).max(0.0);
         let fineness = if max_d > 0.0 { length / max_d } else { 1.0 };
-        let friction_area = (1.0 + 1.0 / (2.0 * fineness)) * body_wet + fin_wet_corrected;
+        // Tube fins: their outer surfaces, with no thickness correction (OpenRocket's TubeFinSetCalc).
+        let tube_fins: Vec<_> = airframe
+            .components
+            .iter()
+            .filter_map(Component::tube_fins)
+            .collect();
+        let tube_wet: f64 = tube_fins.iter().map(|t| t.wetted_area()).sum();
+        let friction_area =
+            (1.0 + 1.0 / (2.0 * fineness)) * body_wet + fin_wet_corrected + tube_wet;
 
         // Body pressure terms, fore to aft.
         let mut noses = Vec::new();
@@ -222,7 +232,7 @@ impl DragBuildup {
                     aft_diameter_m,
                     ..
                 } => (fore_diameter_m / 2.0, aft_diameter_m / 2.0),
-                Component::Fins { .. } => continue,
+                Component::Fins { .. } | Component::TubeFins { .. } => continue,
             };
             let annulus = PI * (fore_r * fore_r - prev_aft_r * prev_aft_r);
             if annulus > 0.0 {
@@ -295,6 +305,7 @@ impl DragBuildup {
             fin_planforms,
             fin_profile: options.fin_profile,
             guides,
+            tube_fins,
         }
     }
 
@@ -348,7 +359,8 @@ impl DragBuildup {
             .iter()
             .map(|&(sweep, a)| fin_pressure_cd(m, self.fin_profile, sweep) * a)
             .sum::<f64>()
-            + self.fin_wave_cd(m) * ar;
+            + self.fin_wave_cd(m) * ar
+            + self.tube_fin_pressure_area(m);
         let protuberances: f64 = self
             .guides
             .iter()
@@ -361,6 +373,21 @@ impl DragBuildup {
             fins: fins / ar,
             protuberances: protuberances / ar,
         }
+    }
+
+    /// Pressure drag of the tube fins at `mach` times the reference area (m^2): the internal flow's pressure
+    /// drop, 0.7 of the stagnation and base drag on the walls' annulus and the full stagnation and base drag on
+    /// the interstices ([`crate::geometry::TubeFinSet`], after OpenRocket 24.12's TubeCalc and TubeFinSetCalc).
+    fn tube_fin_pressure_area(&self, m: f64) -> f64 {
+        let v = m.max(MIN_FRICTION_MACH) * self.air.speed_of_sound_m_s;
+        let blunt = stagnation_cd(m) + base_cd(m);
+        self.tube_fins
+            .iter()
+            .map(|t| {
+                t.internal_drag_area(m, v, self.air.kinematic_viscosity_m2_s, self.roughness)
+                    + blunt * (0.7 * t.wall_area() + t.interstice_area())
+            })
+            .sum()
     }
 
     /// Thickness wave drag of the fins at `mach`, referred to the reference area: for

@@ -4,10 +4,12 @@
 
 mod fins;
 mod nose;
+mod tube_fins;
 mod validate;
 
 pub use fins::TrapezoidalFin;
 pub use nose::NoseShape;
+pub use tube_fins::TubeFinSet;
 pub use validate::{MAX_CANT_RAD, MAX_FIN_COUNT};
 
 use crate::error::AeroError;
@@ -72,12 +74,48 @@ pub enum Component {
         /// Axial position of the root leading edge, m.
         position_m: f64,
     },
+    /// A set of identical tube fins (open tubes parallel to the axis) equally spaced around the body.
+    TubeFins {
+        /// Number of tubes.
+        count: u32,
+        /// Tube length, m.
+        length_m: f64,
+        /// Outer and inner diameter of a tube, m.
+        outer_diameter_m: f64,
+        inner_diameter_m: f64,
+        /// Body diameter at the tubes, m.
+        body_diameter_m: f64,
+        /// Axial position of the tubes' leading edge, m.
+        position_m: f64,
+    },
 }
 
 impl Component {
     /// True for nose cones, body tubes and transitions (the parts of the body of revolution).
     pub fn is_body(&self) -> bool {
-        !matches!(self, Component::Fins { .. })
+        !matches!(self, Component::Fins { .. } | Component::TubeFins { .. })
+    }
+
+    /// The tube fin set, for tube fins.
+    pub fn tube_fins(&self) -> Option<TubeFinSet> {
+        match *self {
+            Component::TubeFins {
+                count,
+                length_m,
+                outer_diameter_m,
+                inner_diameter_m,
+                body_diameter_m,
+                position_m,
+            } => Some(TubeFinSet {
+                count,
+                length_m,
+                outer_radius_m: outer_diameter_m / 2.0,
+                inner_radius_m: inner_diameter_m / 2.0,
+                body_radius_m: body_diameter_m / 2.0,
+                position_m,
+            }),
+            _ => None,
+        }
     }
 
     /// Axial extent (fore, aft) of a body component; `None` for fins.
@@ -98,7 +136,7 @@ impl Component {
                 position_m,
                 ..
             } => Some((position_m, position_m + length_m)),
-            Component::Fins { .. } => None,
+            Component::Fins { .. } | Component::TubeFins { .. } => None,
         }
     }
 
@@ -130,7 +168,7 @@ impl Component {
                 let t = ((x_m - position_m) / length_m).clamp(0.0, 1.0);
                 0.5 * (fore_diameter_m + t * (aft_diameter_m - fore_diameter_m))
             }
-            Component::Fins { .. } => 0.0,
+            Component::Fins { .. } | Component::TubeFins { .. } => 0.0,
         }
     }
 
@@ -166,7 +204,7 @@ impl Component {
                 let (r1, r2) = (fore_diameter_m / 2.0, aft_diameter_m / 2.0);
                 PI * length_m * (r1 * r1 + r1 * r2 + r2 * r2) / 3.0
             }
-            Component::Fins { .. } => 0.0,
+            Component::Fins { .. } | Component::TubeFins { .. } => 0.0,
         }
     }
 

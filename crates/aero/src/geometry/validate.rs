@@ -133,6 +133,30 @@ pub(crate) fn validate(
                 non_negative(f("body_diameter_m"), *body_diameter_m)?;
                 non_negative(f("position_m"), *position_m)?;
             }
+            Component::TubeFins {
+                count,
+                length_m,
+                outer_diameter_m,
+                inner_diameter_m,
+                body_diameter_m,
+                position_m,
+            } => {
+                if *count < 1 || *count > 16 {
+                    return Err(AeroError::geometry(f("count"), count, "must be between 1 and 16"));
+                }
+                positive(f("length_m"), *length_m)?;
+                positive(f("outer_diameter_m"), *outer_diameter_m)?;
+                non_negative(f("inner_diameter_m"), *inner_diameter_m)?;
+                if inner_diameter_m >= outer_diameter_m {
+                    return Err(AeroError::geometry(
+                        f("inner_diameter_m"),
+                        inner_diameter_m,
+                        "must be less than the outer diameter",
+                    ));
+                }
+                non_negative(f("body_diameter_m"), *body_diameter_m)?;
+                non_negative(f("position_m"), *position_m)?;
+            }
         }
     }
     Ok(())

@@ -50,6 +50,18 @@ pub(crate) struct Fins {
     pub position: f64,
 }
 
+/// A tube fin set: `count` open tubes around the body.
+#[derive(Debug, Clone, PartialEq)]
+pub(crate) struct TubeFins {
+    pub stage: usize,
+    pub name: String,
+    pub count: u32,
+    pub length: f64,
+    pub outer_r: f64,
+    pub thickness: f64,
+    pub position: f64,
+}
+
 /// A parachute or streamer.
 #[derive(Debug, Clone)]
 pub(crate) struct Recovery {
@@ -109,6 +121,7 @@ pub(crate) type Separation = ((String, f64), Vec<(String, String, f64)>);
 pub(crate) struct Design {
     pub parts: Vec<Part>,
     pub fins: Vec<Fins>,
+    pub tube_fins: Vec<TubeFins>,
     pub lugs: Vec<(f64, f64)>,
     pub buttons: Vec<f64>,
     /// Each launch lug's (outer radius, inner radius, length), m, for the drag build-up.
@@ -486,6 +499,46 @@ fn read_children(
             "podset" | "parallelstage" => {
                 super::pods::read_pod(d, c, ctop, outer_r);
                 (Vec::new(), Vec::new())
+            }
+            "tubefinset" => {
+                let count = num(c, "fincount")
+                    .or_else(|| num(c, "instancecount"))
+                    .map(|n| n.round().max(1.0) as u32)
+                    .unwrap_or(1);
+                // OpenRocket's automatic radius: the tubes touch each other around the body,
+                // r = R sin(pi/N) / (1 - sin(pi/N)) (TubeFinSet.getOuterRadius).
+                let r = if is_auto(c, "radius") || num(c, "radius").is_none() {
+                    let s = (std::f64::consts::PI / count as f64).sin();
+                    if count >= 2 && s < 1.0 {
+                        outer_r * s / (1.0 - s)
+                    } else {
+                        outer_r
+                    }
+                } else {
+                    num(c, "radius").unwrap_or(outer_r)
+                };
+                let t = num(c, "thickness").unwrap_or(0.0).clamp(0.0, r);
+                d.tube_fins.push(TubeFins {
+                    stage: d.current_stage,
+                    name: nm.clone(),
+                    count,
+                    length: clen,
+                    outer_r: r,
+                    thickness: t,
+                    position: ctop,
+                });
+                // The tubes' walls, their axes a distance R + r from the rocket's.
+                let one = shapes::tube(rho, r, r - t, clen, ctop);
+                let arm = outer_r + r;
+                (
+                    vec![MassElem {
+                        m: one.m * count as f64,
+                        x: one.x,
+                        ka2: one.ka2 + arm * arm,
+                        kt2: one.kt2 + arm * arm / 2.0,
+                    }],
+                    Vec::new(),
+                )
             }
             "masscomponent" => (
                 vec![shapes::solid(

@@ -248,6 +248,13 @@ pub(crate) fn mission(
         .cloned()
         .collect();
     write_airframe(&mut s, "rocket", &top_parts, &top_fins, 0.0, &mut notes);
+    let top_tubes: Vec<_> = d
+        .tube_fins
+        .iter()
+        .filter(|t| top_stages.contains(&t.stage))
+        .cloned()
+        .collect();
+    write_tube_fins(&mut s, "rocket", &top_tubes, 0.0);
 
     // Motor and recovery of the top stage (of the whole rocket when flattened).
     match &top_motor {
@@ -481,6 +488,30 @@ pub(crate) fn write_airframe(
             f(fs.cant_deg),
             f(fs.thickness),
             f(position)
+        );
+    }
+}
+
+/// `[[<table>.tube_fins]]` for each tube fin set, positions `offset` aft of the nose tip taken off.
+pub(crate) fn write_tube_fins(
+    s: &mut String,
+    table: &str,
+    tubes: &[super::design::TubeFins],
+    offset: f64,
+) {
+    for t in tubes {
+        if t.length <= 0.0 || t.outer_r <= 0.0 || 2.0 * t.thickness >= 2.0 * t.outer_r {
+            continue;
+        }
+        let _ = writeln!(s, "[[{table}.tube_fins]]         # {}", q(&t.name));
+        let _ = writeln!(
+            s,
+            "count = {}\nlength = {}\nouter_diameter = {}\nthickness = {}\nposition = {}\n",
+            t.count,
+            f(t.length),
+            f(2.0 * t.outer_r),
+            f(t.thickness.max(1e-6)),
+            f((t.position - offset).max(0.0))
         );
     }
 }

@@ -201,6 +201,7 @@ pub(crate) fn write_pods(
             .cloned()
             .collect();
         write_airframe(s, &t, &parts, &pd.fins, 0.0, notes);
+        super::emit::write_tube_fins(s, &t, &pd.tube_fins, 0.0);
         if let Some(m) = motor {
             write_motor(
                 s,
