@@ -36,7 +36,7 @@ const CASES: &[Case] = &[
     Case { file: "Simulation extensions.ork", measured_percent: -7.1, why: "drag estimate of its airfoil fins" },
     Case { file: "Simulation scripting.ork", measured_percent: -7.2, why: "drag estimate of its airfoil fins" },
     Case { file: "Three stage low power rocket.ork", measured_percent: -6.5, why: "drag estimate of the small stages" },
-    Case { file: "Tube fin rocket.ork", measured_percent: -86.4, why: "tube fins are not read: the rocket flies unstable" },
+    Case { file: "Tube fin rocket.ork", measured_percent: -0.1, why: "" },
     Case { file: "Two stage high power rocket.ork", measured_percent: -2.4, why: "" },
 ];
 
