@@ -25,7 +25,7 @@ const CASES: &[Case] = &[
     Case { file: "A simple model rocket.ork", measured_percent: -3.4, why: "drag estimate" },
     Case { file: "ARC payload rocket.ork", measured_percent: -0.1, why: "" },
     Case { file: "Airstart timing.ork", measured_percent: 1.6, why: "drag estimate" },
-    Case { file: "Base drag hack (short-wide).ork", measured_percent: -15.0, why: "a component's drag override (overridecd = 0 on a virtual transition added for its centre of pressure) is not read: the transition's drag counts" },
+    Case { file: "Base drag hack (short-wide).ork", measured_percent: 5.3, why: "the drag agrees (C_D 0.207 against OpenRocket's 0.209 at Mach 0.14, the transition's override applied); the imported mass is 2.8 % light (0.1535 kg against 0.158 kg)" },
     Case { file: "Chute release.ork", measured_percent: -1.6, why: "" },
     Case { file: "Clustered motors.ork", measured_percent: -3.0, why: "drag estimate" },
     Case { file: "Deployable payload.ork", measured_percent: -2.9, why: "the payload stage has no motor: flown as one body" },

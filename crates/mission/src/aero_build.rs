@@ -94,9 +94,16 @@ pub(crate) struct AirframeParts<'s> {
 }
 
 /// The body (nose, tubes, transitions) of an airframe in its own frame.
-fn body_components(nose: Option<&NoseSpec>, parts: &[AirframeParts]) -> Vec<Component> {
+fn body_components(
+    nose: Option<&NoseSpec>,
+    parts: &[AirframeParts],
+    overrides: &mut Vec<(usize, f64)>,
+) -> Vec<Component> {
     let mut components = Vec::new();
     if let Some(nose) = nose {
+        if let Some(cd) = nose.drag_override {
+            overrides.push((components.len(), cd));
+        }
         components.push(Component::Nose {
             shape: nose_shape(&nose.shape),
             length_m: nose.length_m,
@@ -106,6 +113,9 @@ fn body_components(nose: Option<&NoseSpec>, parts: &[AirframeParts]) -> Vec<Comp
     }
     for p in parts {
         for b in p.body_tubes {
+            if let Some(cd) = b.drag_override {
+                overrides.push((components.len(), cd));
+            }
             components.push(Component::BodyTube {
                 length_m: b.length_m,
                 diameter_m: b.diameter_m,
@@ -113,6 +123,9 @@ fn body_components(nose: Option<&NoseSpec>, parts: &[AirframeParts]) -> Vec<Comp
             });
         }
         for t in p.transitions {
+            if let Some(cd) = t.drag_override {
+                overrides.push((components.len(), cd));
+            }
             components.push(Component::Transition {
                 length_m: t.length_m,
                 fore_diameter_m: t.fore_diameter_m,
@@ -159,7 +172,9 @@ pub(crate) fn aero_table(
         )
     };
     cached(cache.map(|c| &c.aero), aero_key, || {
-        let mut components = body_components(source.and_then(|s| s.nose), parts);
+        // The components whose drag is given, by their index in the airframe.
+        let mut overrides = Vec::new();
+        let mut components = body_components(source.and_then(|s| s.nose), parts, &mut overrides);
         let max_d = components
             .iter()
             .map(|c| match c {
@@ -200,6 +215,9 @@ pub(crate) fn aero_table(
                     .as_ref()
                     .map_or(0.0, |b| 2.0 * b.radius_at(x + 0.5 * f.root_chord_m))
             });
+            if let Some(cd) = f.drag_override {
+                overrides.push((components.len(), cd));
+            }
             components.push(Component::Fins {
                 count: f.count,
                 root_chord_m: f.root_chord_m,
@@ -222,6 +240,9 @@ pub(crate) fn aero_table(
                     .as_ref()
                     .map_or(0.0, |b| 2.0 * b.radius_at(x + 0.5 * t.length_m))
             });
+            if let Some(cd) = t.drag_override {
+                overrides.push((components.len(), cd));
+            }
             components.push(Component::TubeFins {
                 count: t.count,
                 length_m: t.length_m,
@@ -288,6 +309,7 @@ pub(crate) fn aero_table(
                     altitude_m: spec.site.elevation_m,
                     launch_guides: est.launch_guides.iter().map(launch_guides).collect(),
                     reynolds_length_m: source.and_then(|s| s.reynolds_length_m),
+                    drag_overrides: overrides.clone(),
                     ..BuildupOptions::default()
                 };
                 let buildup = DragBuildup::new(&airframe, &options);

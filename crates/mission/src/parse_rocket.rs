@@ -75,21 +75,32 @@ pub(crate) fn parse_nose(nose_t: &Table) -> Result<NoseSpec, MissionError> {
         shape,
         length_m: nose_t.quantity("length", D::Length, POS)?,
         diameter_m: nose_t.quantity("diameter", D::Length, POS)?,
+        drag_override: nose_t.opt_quantity("drag_override", D::Dimensionless, NONNEG)?,
     };
-    nose_t.finish(&["shape", "length", "diameter", "ogive_radius", "k", "n"])?;
+    nose_t.finish(&[
+        "shape",
+        "length",
+        "diameter",
+        "ogive_radius",
+        "k",
+        "n",
+        "drag_override",
+    ])?;
     Ok(nose)
 }
 
 pub(crate) fn parse_rocket(t: &Table) -> Result<RocketSpec, MissionError> {
     let nose = parse_nose(&t.table("nose")?)?;
 
+    let parts = parse_parts(t)?;
+    let (drag, rasaero) = parse_drag(t, "drag")?;
+    check_drag_overrides(t, Some(&nose), &parts, drag.estimate.is_some())?;
     let Parts {
         body_tubes,
         transitions,
         fins,
         tube_fins,
-    } = parse_parts(t)?;
-    let (drag, rasaero) = parse_drag(t, "drag")?;
+    } = parts;
     let pods = crate::pods::parse_pods(t, drag.estimate.is_some())?;
     let r = RocketSpec {
         mass_kg: t.quantity("mass", D::Mass, POS)?,
@@ -133,8 +144,9 @@ pub(crate) fn parse_parts(t: &Table) -> Result<Parts, MissionError> {
             length_m: b.quantity("length", D::Length, POS)?,
             diameter_m: b.quantity("diameter", D::Length, POS)?,
             position_m: b.quantity("position", D::Length, NONNEG)?,
+            drag_override: b.opt_quantity("drag_override", D::Dimensionless, NONNEG)?,
         });
-        b.finish(&["length", "diameter", "position"])?;
+        b.finish(&["length", "diameter", "position", "drag_override"])?;
     }
     let mut transitions = Vec::new();
     for b in t.tables("transitions")? {
@@ -143,8 +155,15 @@ pub(crate) fn parse_parts(t: &Table) -> Result<Parts, MissionError> {
             fore_diameter_m: b.quantity("fore_diameter", D::Length, NONNEG)?,
             aft_diameter_m: b.quantity("aft_diameter", D::Length, NONNEG)?,
             position_m: b.quantity("position", D::Length, NONNEG)?,
+            drag_override: b.opt_quantity("drag_override", D::Dimensionless, NONNEG)?,
         });
-        b.finish(&["length", "fore_diameter", "aft_diameter", "position"])?;
+        b.finish(&[
+            "length",
+            "fore_diameter",
+            "aft_diameter",
+            "position",
+            "drag_override",
+        ])?;
     }
     let mut fins = Vec::new();
     for f in t.tables("fins")? {
@@ -170,8 +189,10 @@ pub(crate) fn parse_parts(t: &Table) -> Result<Parts, MissionError> {
             thickness_m: f.quantity_or("thickness", D::Length, NONNEG, 0.003)?,
             position_m: f.quantity("position", D::Length, NONNEG)?,
             body_diameter_m: f.opt_quantity("body_diameter", D::Length, POS)?,
+            drag_override: f.opt_quantity("drag_override", D::Dimensionless, NONNEG)?,
         });
         f.finish(&[
+            "drag_override",
             "count",
             "root_chord",
             "tip_chord",
@@ -189,7 +210,11 @@ pub(crate) fn parse_parts(t: &Table) -> Result<Parts, MissionError> {
         let outer = f.quantity("outer_diameter", D::Length, POS)?;
         let wall = f.quantity("thickness", D::Length, POS)?;
         if 2.0 * wall >= outer {
-            return Err(f.error("thickness", wall, format!("less than half the outer diameter ({outer} m)")));
+            return Err(f.error(
+                "thickness",
+                wall,
+                format!("less than half the outer diameter ({outer} m)"),
+            ));
         }
         tube_fins.push(TubeFinsSpec {
             count: f
@@ -200,8 +225,17 @@ pub(crate) fn parse_parts(t: &Table) -> Result<Parts, MissionError> {
             inner_diameter_m: outer - 2.0 * wall,
             position_m: f.quantity("position", D::Length, NONNEG)?,
             body_diameter_m: f.opt_quantity("body_diameter", D::Length, POS)?,
+            drag_override: f.opt_quantity("drag_override", D::Dimensionless, NONNEG)?,
         });
-        f.finish(&["count", "length", "outer_diameter", "thickness", "position", "body_diameter"])?;
+        f.finish(&[
+            "count",
+            "length",
+            "outer_diameter",
+            "thickness",
+            "position",
+            "body_diameter",
+            "drag_override",
+        ])?;
     }
     Ok(Parts {
         body_tubes,
@@ -209,6 +243,50 @@ pub(crate) fn parse_parts(t: &Table) -> Result<Parts, MissionError> {
         fins,
         tube_fins,
     })
+}
+
+/// Refuses a component's `drag_override` on an airframe whose drag is not estimated (`estimated`): a given drag
+/// curve is the whole airframe's, so a component's own value has nothing to replace.
+pub(crate) fn check_drag_overrides(
+    t: &Table,
+    nose: Option<&NoseSpec>,
+    parts: &Parts,
+    estimated: bool,
+) -> Result<(), MissionError> {
+    if estimated {
+        return Ok(());
+    }
+    let found = nose
+        .and_then(|n| {
+            n.drag_override
+                .map(|v| ("nose.drag_override".to_string(), v))
+        })
+        .into_iter()
+        .chain(parts.body_tubes.iter().enumerate().filter_map(|(i, b)| {
+            b.drag_override
+                .map(|v| (format!("body_tubes[{i}].drag_override"), v))
+        }))
+        .chain(parts.transitions.iter().enumerate().filter_map(|(i, b)| {
+            b.drag_override
+                .map(|v| (format!("transitions[{i}].drag_override"), v))
+        }))
+        .chain(parts.fins.iter().enumerate().filter_map(|(i, b)| {
+            b.drag_override
+                .map(|v| (format!("fins[{i}].drag_override"), v))
+        }))
+        .chain(parts.tube_fins.iter().enumerate().filter_map(|(i, b)| {
+            b.drag_override
+                .map(|v| (format!("tube_fins[{i}].drag_override"), v))
+        }))
+        .next();
+    match found {
+        Some((key, v)) => Err(t.error(
+            &key,
+            v,
+            "no drag_override unless [rocket.drag] has estimate = true: a given drag curve is the whole airframe's",
+        )),
+        None => Ok(()),
+    }
 }
 
 /// The drag table (or coefficient) `key` of the airframe table `t`, with the RASAero II export it names.

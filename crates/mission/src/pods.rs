@@ -58,12 +58,14 @@ fn parse_pod(t: &Table, drag_estimated: bool) -> Result<PodSpec, MissionError> {
         Some(n) => Some(parse_nose(&n)?),
         None => None,
     };
+    let parts = parse_parts(t)?;
+    crate::parse_rocket::check_drag_overrides(t, nose.as_ref(), &parts, drag_estimated)?;
     let Parts {
         body_tubes,
         transitions,
         fins,
         tube_fins,
-    } = parse_parts(t)?;
+    } = parts;
     if nose.is_none()
         && body_tubes.is_empty()
         && transitions.is_empty()

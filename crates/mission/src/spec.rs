@@ -208,6 +208,7 @@ pub struct NoseSpec {
     pub shape: NoseShapeSpec,
     pub length_m: f64,
     pub diameter_m: f64,
+    pub drag_override: Option<f64>,
 }
 
 #[derive(Debug, Clone, Serialize, PartialEq)]
@@ -215,6 +216,8 @@ pub struct BodyTubeSpec {
     pub length_m: f64,
     pub diameter_m: f64,
     pub position_m: f64,
+    /// The component's drag coefficient in place of its estimated one (`drag_override`).
+    pub drag_override: Option<f64>,
 }
 
 #[derive(Debug, Clone, Serialize, PartialEq)]
@@ -223,6 +226,7 @@ pub struct TransitionSpec {
     pub fore_diameter_m: f64,
     pub aft_diameter_m: f64,
     pub position_m: f64,
+    pub drag_override: Option<f64>,
 }
 
 #[derive(Debug, Clone, Serialize, PartialEq)]
@@ -233,6 +237,7 @@ pub struct TubeFinsSpec {
     pub inner_diameter_m: f64,
     pub position_m: f64,
     pub body_diameter_m: Option<f64>,
+    pub drag_override: Option<f64>,
 }
 
 #[derive(Debug, Clone, Serialize, PartialEq)]
@@ -246,6 +251,7 @@ pub struct FinsSpec {
     pub thickness_m: f64,
     pub position_m: f64,
     pub body_diameter_m: Option<f64>,
+    pub drag_override: Option<f64>,
 }
 
 #[derive(Debug, Clone, Serialize, PartialEq)]

@@ -135,12 +135,14 @@ fn parse_stage(t: &Table, rocket: &RocketSpec) -> Result<StageSpec, MissionError
             ),
         ));
     }
+    let parts = parse_parts(t)?;
+    crate::parse_rocket::check_drag_overrides(t, None, &parts, rocket.drag.estimate.is_some())?;
     let Parts {
         body_tubes,
         transitions,
         fins,
         tube_fins,
-    } = parse_parts(t)?;
+    } = parts;
     if body_tubes.is_empty() && transitions.is_empty() {
         return Err(t.error(
             "body_tubes",

@@ -78,6 +78,12 @@ pub struct BuildupOptions {
     /// drag uses the whole rocket's length, as OpenRocket evaluates one Reynolds number for every component
     /// (Niskanen 2013, sec. 3.4.1).
     pub reynolds_length_m: Option<f64>,
+    /// Components whose drag is given: (index in the airframe's components, C_D referenced to the reference
+    /// area). Such a component's friction, pressure and base drag (the base behind it, a step down after it)
+    /// are replaced by the value, as OpenRocket's per-component override CD does (`AerodynamicForces` in
+    /// OpenRocket 24.12: an overridden component's friction, pressure and base terms read 0 and its override
+    /// is added).
+    pub drag_overrides: Vec<(usize, f64)>,
 }
 
 impl Default for BuildupOptions {
@@ -91,6 +97,7 @@ impl Default for BuildupOptions {
             launch_guides: Vec::new(),
             partially_laminar: false,
             reynolds_length_m: None,
+            drag_overrides: Vec::new(),
         }
     }
 }
@@ -110,12 +117,14 @@ pub struct DragBreakdown {
     pub fins: f64,
     /// Launch guides (eqs. 3.95-3.96).
     pub protuberances: f64,
+    /// The components' given drag coefficients ([`BuildupOptions::drag_overrides`]).
+    pub overrides: f64,
 }
 
 impl DragBreakdown {
     /// Sum of all terms, C_D0.
     pub fn total(&self) -> f64 {
-        self.friction + self.pressure + self.base + self.fins + self.protuberances
+        self.friction + self.pressure + self.base + self.fins + self.protuberances + self.overrides
     }
 }
 
@@ -150,6 +159,8 @@ pub struct DragBuildup {
     guides: Vec<(f64, f64)>,
     /// Tube fin sets (their pressure drag; their friction is in `friction_area`).
     tube_fins: Vec<crate::geometry::TubeFinSet>,
+    /// Sum of the components' given drag coefficients.
+    override_cd: f64,
 }
 
 impl DragBuildup {
@@ -163,9 +174,20 @@ impl DragBuildup {
             .air
             .unwrap_or_else(|| AirState::isa(options.altitude_m));
 
-        let mut bodies: Vec<&Component> =
-            airframe.components.iter().filter(|c| c.is_body()).collect();
-        bodies.sort_by(|a, b| {
+        let overridden = |i: usize| options.drag_overrides.iter().any(|o| o.0 == i);
+        let override_cd: f64 = options
+            .drag_overrides
+            .iter()
+            .filter(|o| o.0 < airframe.components.len() && o.1.is_finite())
+            .map(|o| o.1)
+            .sum();
+        let mut bodies: Vec<(usize, &Component)> = airframe
+            .components
+            .iter()
+            .enumerate()
+            .filter(|(_, c)| c.is_body())
+            .collect();
+        bodies.sort_by(|(_, a), (_, b)| {
             let pa = a.body_extent().map(|e| e.0).unwrap_or(0.0);
             let pb = b.body_extent().map(|e| e.0).unwrap_or(0.0);
             pa.total_cmp(&pb)
@@ -173,7 +195,7 @@ impl DragBuildup {
         let max_d = 2.0
             * bodies
                 .iter()
-                .map(|c| {
+                .map(|(_, c)| {
                     let (a, b) = c.body_extent().unwrap_or((0.0, 0.0));
                     c.radius_at(a)
                         .unwrap_or(0.0)
@@ -187,7 +209,7 @@ impl DragBuildup {
         let mut fin_wet_corrected = 0.0;
         let mut fin_sets = Vec::new();
         let mut fin_planforms = Vec::new();
-        for c in &airframe.components {
+        for (i, c) in airframe.components.iter().enumerate() {
             if let (
                 Component::Fins {
                     count, thickness_m, ..
@@ -197,19 +219,30 @@ impl DragBuildup {
             {
                 let wet = 2.0 * *count as f64 * p.area();
                 fin_wet += wet;
+                if overridden(i) {
+                    continue;
+                }
                 fin_wet_corrected += (1.0 + 2.0 * thickness_m / p.mac_length()) * wet;
                 let sweep = (p.sweep_length_m / p.span_m).atan();
                 fin_sets.push((sweep, *count as f64 * thickness_m * p.span_m));
                 fin_planforms.push((*count as f64 * p.area(), thickness_m / p.mac_length()));
             }
         }
-        let body_wet = (airframe.wetted_area() - fin_wet).max(0.0);
+        // The body's wetted area less that of the body components whose drag is given.
+        let given_wet: f64 = bodies
+            .iter()
+            .filter(|(i, _)| overridden(*i))
+            .map(|(_, c)| c.lateral_area())
+            .sum();
+        let body_wet = (airframe.wetted_area() - fin_wet - given_wet).max(0.0);
         let fineness = if max_d > 0.0 { length / max_d } else { 1.0 };
         // Tube fins: their outer surfaces, with no thickness correction (OpenRocket's TubeFinSetCalc).
         let tube_fins: Vec<_> = airframe
             .components
             .iter()
-            .filter_map(Component::tube_fins)
+            .enumerate()
+            .filter(|(i, _)| !overridden(*i))
+            .filter_map(|(_, c)| c.tube_fins())
             .collect();
         let tube_wet: f64 = tube_fins.iter().map(|t| t.wetted_area()).sum();
         let friction_area =
@@ -221,8 +254,10 @@ impl DragBuildup {
         let mut step_up_area = 0.0;
         let mut step_down_area = 0.0;
         let mut prev_aft_r = 0.0;
-        for c in &bodies {
-            let (fore_r, aft_r) = match **c {
+        // The component ahead, whose base a step down exposes (OpenRocket charges it that base drag).
+        let mut prev: Option<usize> = None;
+        for &(i, c) in &bodies {
+            let (fore_r, aft_r) = match *c {
                 Component::Nose {
                     base_diameter_m, ..
                 } => (0.0, base_diameter_m / 2.0),
@@ -236,11 +271,18 @@ impl DragBuildup {
             };
             let annulus = PI * (fore_r * fore_r - prev_aft_r * prev_aft_r);
             if annulus > 0.0 {
-                step_up_area += annulus;
-            } else {
+                if !overridden(i) {
+                    step_up_area += annulus;
+                }
+            } else if !prev.is_some_and(overridden) {
                 step_down_area += -annulus;
             }
-            match **c {
+            prev = Some(i);
+            prev_aft_r = aft_r;
+            if overridden(i) {
+                continue;
+            }
+            match *c {
                 Component::Nose {
                     shape,
                     length_m,
@@ -272,9 +314,12 @@ impl DragBuildup {
                 }
                 _ => {}
             }
-            prev_aft_r = aft_r;
         }
-        let base_area = PI * prev_aft_r * prev_aft_r;
+        let base_area = if prev.is_some_and(overridden) {
+            0.0
+        } else {
+            PI * prev_aft_r * prev_aft_r
+        };
         let nozzle_area = match options.nozzle_exit_diameter_m {
             Some(d) if d.is_finite() && d > 0.0 => PI * d * d / 4.0,
             _ => 0.0,
@@ -306,6 +351,7 @@ impl DragBuildup {
             fin_profile: options.fin_profile,
             guides,
             tube_fins,
+            override_cd,
         }
     }
 
@@ -372,6 +418,7 @@ impl DragBuildup {
             base: base / ar,
             fins: fins / ar,
             protuberances: protuberances / ar,
+            overrides: self.override_cd,
         }
     }
 

@@ -214,3 +214,38 @@ fn subsonic_value_is_plausible_for_a_sport_rocket() {
     let v = b.cd(0.3, false);
     assert!(v > 0.25 && v < 0.7, "{v}");
 }
+
+#[test]
+fn a_component_with_a_given_drag_gives_that_in_place_of_its_own() {
+    // The simple rocket's boattail (component 2, the last body part) and its fins (3).
+    let a = simple_rocket(0.0);
+    let plain = DragBuildup::new(&a, &BuildupOptions::default());
+    let given = |overrides: Vec<(usize, f64)>| {
+        DragBuildup::new(
+            &a,
+            &BuildupOptions {
+                drag_overrides: overrides,
+                ..BuildupOptions::default()
+            },
+        )
+    };
+    let m = 0.3;
+    let p = plain.breakdown(m, false);
+    // The boattail at 0: its base (the rocket's aft end), its pressure drag and its friction go.
+    let b = given(vec![(2, 0.0)]).breakdown(m, false);
+    assert_eq!(b.base, 0.0);
+    assert!(b.pressure < p.pressure);
+    // Its share of the friction is its wetted area's (with the body's fineness factor).
+    let body = a.wetted_area() - 2.0 * 4.0 * a.components[3].fin_planform().unwrap().area();
+    let share = a.components[2].lateral_area() / body;
+    assert!(share > 0.01 && share < 0.1, "{share}");
+    assert!(b.friction < p.friction && b.friction > (1.0 - 2.0 * share) * p.friction);
+    assert_eq!(b.fins, p.fins);
+    // The fins at 0.1: their friction and edge drag give way to 0.1.
+    let f = given(vec![(3, 0.1)]).breakdown(m, false);
+    assert_eq!(f.fins, 0.0);
+    assert_eq!(f.overrides, 0.1);
+    assert!(f.friction < p.friction);
+    assert_eq!((f.base, f.pressure), (p.base, p.pressure));
+    assert!((f.total() - (f.friction + f.pressure + f.base + f.protuberances + 0.1)).abs() < 1e-15);
+}

@@ -208,6 +208,24 @@ impl Component {
         }
     }
 
+    /// Lateral (wetted) area of a body component alone, int 2 pi r ds along its own profile (m^2); 0 for fins.
+    pub fn lateral_area(&self) -> f64 {
+        let Some((a, b)) = self.body_extent() else {
+            return 0.0;
+        };
+        let n = SEGMENT_INTERVALS * 4;
+        let h = (b - a) / n as f64;
+        let mut area = 0.0;
+        let mut r0 = self.profile(a);
+        for i in 1..=n {
+            let r1 = self.profile(a + h * i as f64);
+            // Lateral area of a conical frustum: pi (r0 + r1) * slant length.
+            area += PI * (r0 + r1) * (h * h + (r1 - r0) * (r1 - r0)).sqrt();
+            r0 = r1;
+        }
+        area
+    }
+
     /// The trapezoidal planform of a fin set, `None` for body components.
     pub fn fin_planform(&self) -> Option<TrapezoidalFin> {
         match *self {

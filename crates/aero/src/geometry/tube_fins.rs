@@ -42,7 +42,13 @@ impl TubeFinSet {
         }
         let ar = 2.0 * self.inner_radius_m / self.length_m;
         let arp = 2.0 * ar / PI;
-        self.count as f64 * 2.0 * (arp / (1.0 + arp)) * PI * PI * self.inner_radius_m * self.length_m
+        self.count as f64
+            * 2.0
+            * (arp / (1.0 + arp))
+            * PI
+            * PI
+            * self.inner_radius_m
+            * self.length_m
     }
 
     /// Centre of pressure, m from the nose tip: the quarter chord.
@@ -152,7 +158,9 @@ mod tests {
             / (6.0 * t.length_m / d * PI * t.inner_radius_m.powi(2));
         assert!((f - 0.0178).abs() < 0.0004, "{f}");
         // Roughness raises it; no flow, no drag.
-        assert!(t.internal_drag_area(0.3, v, 1.5e-5, 60e-6) > t.internal_drag_area(0.3, v, 1.5e-5, 0.0));
+        assert!(
+            t.internal_drag_area(0.3, v, 1.5e-5, 60e-6) > t.internal_drag_area(0.3, v, 1.5e-5, 0.0)
+        );
         assert_eq!(t.internal_drag_area(0.0, 0.0, 1.5e-5, 0.0), 0.0);
     }
 }

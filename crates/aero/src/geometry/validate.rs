@@ -49,6 +49,14 @@ pub(crate) fn validate(
 ) -> Result<(), AeroError> {
     positive("reference_diameter_m".to_string(), reference_diameter_m)?;
     // A body, or fins alone (a pod of fins on a boom, whose body is not modelled: body diameter 0).
+    let has_body = components.iter().any(Component::is_body);
+    let body_diameter = |field: String, v: f64| {
+        if has_body {
+            positive(field, v)
+        } else {
+            non_negative(field, v)
+        }
+    };
     if components.is_empty() {
         return Err(AeroError::geometry(
             "components",
@@ -129,8 +137,8 @@ pub(crate) fn validate(
                     ));
                 }
                 non_negative(f("thickness_m"), *thickness_m)?;
-                // 0 for fins standing alone, with no body between them.
-                non_negative(f("body_diameter_m"), *body_diameter_m)?;
+                // 0 only for fins standing alone, on an airframe with no body.
+                body_diameter(f("body_diameter_m"), *body_diameter_m)?;
                 non_negative(f("position_m"), *position_m)?;
             }
             Component::TubeFins {
@@ -142,7 +150,11 @@ pub(crate) fn validate(
                 position_m,
             } => {
                 if *count < 1 || *count > 16 {
-                    return Err(AeroError::geometry(f("count"), count, "must be between 1 and 16"));
+                    return Err(AeroError::geometry(
+                        f("count"),
+                        count,
+                        "must be between 1 and 16",
+                    ));
                 }
                 positive(f("length_m"), *length_m)?;
                 positive(f("outer_diameter_m"), *outer_diameter_m)?;
@@ -154,7 +166,7 @@ pub(crate) fn validate(
                         "must be less than the outer diameter",
                     ));
                 }
-                non_negative(f("body_diameter_m"), *body_diameter_m)?;
+                body_diameter(f("body_diameter_m"), *body_diameter_m)?;
                 non_negative(f("position_m"), *position_m)?;
             }
         }

@@ -30,6 +30,8 @@ pub(crate) struct Part {
     /// Whether each shoulder is closed by a cap (a disc of the shoulder's wall thickness at its end).
     pub aft_capped: bool,
     pub fore_capped: bool,
+    /// OpenRocket's override CD (`<overridecd>`), when given.
+    pub cd_override: Option<f64>,
 }
 
 /// A fin set as a trapezoid.
@@ -48,6 +50,8 @@ pub(crate) struct Fins {
     pub cant_deg: f64,
     pub thickness: f64,
     pub position: f64,
+    /// OpenRocket's override CD (`<overridecd>`), when given.
+    pub cd_override: Option<f64>,
 }
 
 /// A tube fin set: `count` open tubes around the body.
@@ -60,6 +64,7 @@ pub(crate) struct TubeFins {
     pub outer_r: f64,
     pub thickness: f64,
     pub position: f64,
+    pub cd_override: Option<f64>,
 }
 
 /// A parachute or streamer.
@@ -325,6 +330,7 @@ fn read_part(c: Node, tag: &str, top: f64, len: f64) -> Part {
         fore_shoulder: shoulder(c, "fore"),
         aft_capped: flag(c, "aftshouldercapped"),
         fore_capped: flag(c, "foreshouldercapped"),
+        cd_override: num(c, "overridecd"),
     }
 }
 
@@ -526,6 +532,7 @@ fn read_children(
                     outer_r: r,
                     thickness: t,
                     position: ctop,
+                    cd_override: num(c, "overridecd"),
                 });
                 // The tubes' walls, their axes a distance R + r from the rocket's.
                 let one = shapes::tube(rho, r, r - t, clen, ctop);

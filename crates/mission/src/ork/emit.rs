@@ -92,11 +92,34 @@ pub(crate) fn mission(
     // simulation's extensions (OpenRocket plug-ins such as air-start or roll control).
     for c in rocket.descendants().filter(|c| c.is_element()) {
         if let Some(cd) = child(c, "overridecd").and_then(|o| o.text()) {
-            notes.push(format!(
-                "{} {}: OpenRocket's drag override (overridecd = {cd}) is not carried over; the drag is estimated from the geometry, this component's included",
-                c.tag_name().name(),
-                q(&super::xml::name(c))
-            ));
+            let tag = c.tag_name().name();
+            let carried = matches!(
+                tag,
+                "nosecone"
+                    | "bodytube"
+                    | "transition"
+                    | "trapezoidfinset"
+                    | "ellipticalfinset"
+                    | "freeformfinset"
+                    | "tubefinset"
+            );
+            notes.push(if carried {
+                format!(
+                    "{tag} {}: OpenRocket's drag override (overridecd = {cd}) written as drag_override: its friction, pressure and base drag give way to it",
+                    q(&super::xml::name(c))
+                )
+            } else {
+                format!(
+                    "{tag} {}: OpenRocket's drag override (overridecd = {cd}) is not carried over (only body parts and fin sets take one); the drag is estimated from the geometry",
+                    q(&super::xml::name(c))
+                )
+            });
+            if super::xml::flag(c, "overridesubcomponentscd") {
+                notes.push(format!(
+                    "{tag} {}: its override covers its subcomponents in OpenRocket; they keep their estimated drag here",
+                    q(&super::xml::name(c))
+                ));
+            }
         }
     }
     for e in choice
@@ -235,7 +258,12 @@ pub(crate) fn mission(
         &mut notes,
     );
     let _ = writeln!(s, "length = {}", f(nose.len));
-    let _ = writeln!(s, "diameter = {}\n", f(2.0 * nr));
+    let _ = writeln!(
+        s,
+        "diameter = {}{}\n",
+        f(2.0 * nr),
+        drag_override_line(nose.cd_override)
+    );
     let top_parts: Vec<_> = parts[1..]
         .iter()
         .filter(|p| top_stages.contains(&p.stage))
@@ -435,10 +463,11 @@ pub(crate) fn write_airframe(
             let _ = writeln!(s, "[[{table}.body_tubes]]        # {}", q(&p.name));
             let _ = writeln!(
                 s,
-                "position = {}\nlength = {}\ndiameter = {}\n",
+                "position = {}\nlength = {}\ndiameter = {}{}\n",
                 f(p.top - offset),
                 f(p.len),
-                f(2.0 * ra)
+                f(2.0 * ra),
+                drag_override_line(p.cd_override)
             );
         } else {
             if p.kind == "transition" && !matches!(p.shape, Some(Shape::Conical)) {
@@ -451,11 +480,12 @@ pub(crate) fn write_airframe(
             let _ = writeln!(s, "[[{table}.transitions]]       # {}", q(&p.name));
             let _ = writeln!(
                 s,
-                "position = {}\nlength = {}\nfore_diameter = {}\naft_diameter = {}\n",
+                "position = {}\nlength = {}\nfore_diameter = {}\naft_diameter = {}{}\n",
                 f(p.top - offset),
                 f(p.len),
                 f(2.0 * rf),
-                f(2.0 * ra)
+                f(2.0 * ra),
+                drag_override_line(p.cd_override)
             );
         }
     }
@@ -479,7 +509,7 @@ pub(crate) fn write_airframe(
         let _ = writeln!(s, "[[{table}.fins]]              # {}", q(&fs.name));
         let _ = writeln!(
             s,
-            "count = {}\nroot_chord = {}\ntip_chord = {}\nspan = {}\nsweep_length = {}\ncant = {}\nthickness = {}\nposition = {}\n",
+            "count = {}\nroot_chord = {}\ntip_chord = {}\nspan = {}\nsweep_length = {}\ncant = {}\nthickness = {}\nposition = {}{}\n",
             fs.count,
             f(fs.root),
             f(fs.tip),
@@ -487,8 +517,17 @@ pub(crate) fn write_airframe(
             f(fs.sweep),
             f(fs.cant_deg),
             f(fs.thickness),
-            f(position)
+            f(position),
+            drag_override_line(fs.cd_override)
         );
+    }
+}
+
+/// `\ndrag_override = <cd>` for a component with OpenRocket's override CD, else nothing.
+pub(crate) fn drag_override_line(cd: Option<f64>) -> String {
+    match cd {
+        Some(cd) if cd.is_finite() && cd >= 0.0 => format!("\ndrag_override = {}", f(cd)),
+        _ => String::new(),
     }
 }
 
@@ -506,12 +545,13 @@ pub(crate) fn write_tube_fins(
         let _ = writeln!(s, "[[{table}.tube_fins]]         # {}", q(&t.name));
         let _ = writeln!(
             s,
-            "count = {}\nlength = {}\nouter_diameter = {}\nthickness = {}\nposition = {}\n",
+            "count = {}\nlength = {}\nouter_diameter = {}\nthickness = {}\nposition = {}{}\n",
             t.count,
             f(t.length),
             f(2.0 * t.outer_r),
             f(t.thickness.max(1e-6)),
-            f((t.position - offset).max(0.0))
+            f((t.position - offset).max(0.0)),
+            drag_override_line(t.cd_override)
         );
     }
 }

@@ -43,6 +43,7 @@ pub(crate) fn fin_set(d: &mut Design, c: Node, tag: &str, ctop: f64) -> Fins {
         cant_deg: num(c, "cant").unwrap_or(0.0),
         thickness: num(c, "thickness").unwrap_or(0.003),
         position: ctop,
+        cd_override: num(c, "overridecd"),
     };
     if num(c, "fincount").is_some_and(|n| n > 8.0) {
         d.notes
@@ -112,6 +113,8 @@ pub(crate) fn merge_fins(fins: &[Fins], notes: &mut Vec<String>) -> Vec<Fins> {
             .iter()
             .all(|(x, y)| (x - y).abs() < 1e-6)
                 && a.count + fs.count <= 8
+                && a.cd_override.is_none()
+                && fs.cd_override.is_none()
         };
         if let Some(a) = out.iter_mut().find(|a| same(a)) {
             notes.push(format!(
@@ -147,6 +150,7 @@ mod tests {
             cant_deg: 0.0,
             thickness: 0.003,
             position: 2.0,
+            cd_override: None,
         };
         let mut notes = Vec::new();
         let m = merge_fins(&[one.clone(), one.clone(), one.clone()], &mut notes);

@@ -123,19 +123,22 @@ pub(crate) fn write_pods(
             .iter()
             .filter(|m| cfg.is_none() || m.configid.as_deref() == cfg)
             .collect();
-        let motor = motors.iter().max_by(|a, b| a.aft.total_cmp(&b.aft)).map(|m| {
-            let mut m = (*m).clone();
-            if m.cluster_count > 1 {
-                notes.push(format!(
-                    "pod set {}: its cluster of {} {} written as one motor in each pod",
-                    q(&pod.name),
-                    m.cluster_count,
-                    m.designation
-                ));
-                m.cluster_count = 1;
-            }
-            m
-        });
+        let motor = motors
+            .iter()
+            .max_by(|a, b| a.aft.total_cmp(&b.aft))
+            .map(|m| {
+                let mut m = (*m).clone();
+                if m.cluster_count > 1 {
+                    notes.push(format!(
+                        "pod set {}: its cluster of {} {} written as one motor in each pod",
+                        q(&pod.name),
+                        m.cluster_count,
+                        m.designation
+                    ));
+                    m.cluster_count = 1;
+                }
+                m
+            });
         if motors.len() > 1 {
             notes.push(format!(
                 "pod set {}: {} motor mounts in each pod; only the aftmost ({}) is flown",
@@ -145,7 +148,8 @@ pub(crate) fn write_pods(
             ));
         }
         if let Some(m) = &motor {
-            if !matches!(m.ignition_event.as_str(), "automatic" | "launch") || m.ignition_delay != 0.0
+            if !matches!(m.ignition_event.as_str(), "automatic" | "launch")
+                || m.ignition_delay != 0.0
             {
                 notes.push(format!(
                     "pod set {}: its motor lights at {:?} + {} s in OpenRocket; a pod's motors light with its airframe's",
@@ -176,7 +180,11 @@ pub(crate) fn write_pods(
         let _ = writeln!(s, "center_of_mass = {}", f(cg.max(0.0)));
         // In g cm^2: a small pod's inertias are below the kg m^2 figure's sixth decimal.
         let _ = writeln!(s, "inertia_axial = \"{} g cm^2\"", f((ia * 1e7).max(1e-3)));
-        let _ = writeln!(s, "inertia_transverse = \"{} g cm^2\"", f((it * 1e7).max(1e-3)));
+        let _ = writeln!(
+            s,
+            "inertia_transverse = \"{} g cm^2\"",
+            f((it * 1e7).max(1e-3))
+        );
         if let Some(sep) = &separation {
             let _ = writeln!(s, "separation = {sep}");
             let _ = writeln!(
@@ -191,7 +199,12 @@ pub(crate) fn write_pods(
                 let _ = writeln!(s, "\n[{t}.nose]                # {}", q(&nose.name));
                 write_nose_shape(s, nose.shape, &nose.shape_name, nose.len, r, notes);
                 let _ = writeln!(s, "length = {}", f(nose.len));
-                let _ = writeln!(s, "diameter = {}\n", f(2.0 * r));
+                let _ = writeln!(
+                    s,
+                    "diameter = {}{}\n",
+                    f(2.0 * r),
+                    super::emit::drag_override_line(nose.cd_override)
+                );
                 parts = &parts[1..];
             }
         }

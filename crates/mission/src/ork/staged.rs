@@ -515,7 +515,12 @@ pub(crate) fn write_stages(
             super::emit::drag_options(&parts, &fins)
         );
         write_airframe(s, "stages", &parts, &fins, top, notes);
-        let tubes: Vec<_> = d.tube_fins.iter().filter(|t| t.stage == k).cloned().collect();
+        let tubes: Vec<_> = d
+            .tube_fins
+            .iter()
+            .filter(|t| t.stage == k)
+            .cloned()
+            .collect();
         super::emit::write_tube_fins(s, "stages", &tubes, top);
         if let Some(Some(m)) = motors.get(k) {
             write_motor(
