@@ -417,13 +417,20 @@ fn fuzz_dispersion_reader() {
 /// burnout (or the burnout under canopy), its landing last, and never less mass than its dry mass.
 #[test]
 fn fuzz_mission_reader_and_flight() {
-    // The two-stage example too, its motors read from beside the mission like the first flight's.
-    let two_stage = String::from_utf8_lossy(&example("examples/two-stage/mission.toml"))
-        .replace("../first-flight/EXAMPLE-J400.eng", "EXAMPLE-J400.eng")
-        .into_bytes();
+    // The two-stage and side-boosters examples too, their motors read from beside the mission like the first
+    // flight's.
+    let beside = |path: &str| {
+        String::from_utf8_lossy(&example(path))
+            .replace("../first-flight/EXAMPLE-J400.eng", "EXAMPLE-J400.eng")
+            .into_bytes()
+    };
     campaign(
         "mission",
-        vec![example("examples/first-flight/mission.toml"), two_stage],
+        vec![
+            example("examples/first-flight/mission.toml"),
+            beside("examples/two-stage/mission.toml"),
+            beside("examples/side-boosters/mission.toml"),
+        ],
         |b, dir| {
             let path = dir.join("mission.toml");
             std::fs::write(&path, b).unwrap();

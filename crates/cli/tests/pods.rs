@@ -230,3 +230,52 @@ fn bad_pod_sets_are_refused_with_the_field() {
     );
     assert!(e.contains("rocket.pods[0].stray"), "{e}");
 }
+
+/// A Monte Carlo of the side-boosters example analyses each booster's landing: its columns in flights.csv, its
+/// own entry in landing.json and its own KML.
+#[test]
+fn monte_carlo_analyses_each_boosters_landing() {
+    let dir = std::env::temp_dir().join(format!("apogee-pods-mc-{}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&dir);
+    let out = std::process::Command::new(env!("CARGO_BIN_EXE_apogee"))
+        .args([
+            "mc",
+            example().to_str().unwrap(),
+            "-n",
+            "16",
+            "--out",
+            dir.to_str().unwrap(),
+            "-q",
+        ])
+        .output()
+        .unwrap();
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let flights = std::fs::read_to_string(dir.join("flights.csv")).unwrap();
+    let header: Vec<&str> = flights.lines().next().unwrap().split(',').collect();
+    for name in ["booster_1", "booster_2"] {
+        let i = header
+            .iter()
+            .position(|c| *c == format!("{name}_landing_distance_m"))
+            .unwrap_or_else(|| panic!("no {name} column in {header:?}"));
+        // Every flight's boosters land, nearer the pad than the core lands.
+        let core = header
+            .iter()
+            .position(|c| *c == "landing_distance_m")
+            .unwrap();
+        for row in flights.lines().skip(1) {
+            let c: Vec<&str> = row.split(',').collect();
+            let (b, k): (f64, f64) = (c[i].parse().unwrap(), c[core].parse().unwrap());
+            assert!(
+                b.is_finite() && b < k,
+                "{name}: {b} m against the core's {k} m"
+            );
+        }
+        assert!(dir.join(format!("landing-{name}.kml")).exists());
+    }
+    let landing = std::fs::read_to_string(dir.join("landing.json")).unwrap();
+    assert!(landing.contains("\"booster_1\"") && landing.contains("\"booster_2\""));
+}
