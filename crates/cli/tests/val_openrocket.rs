@@ -173,3 +173,55 @@ fn val_openrocket_examples() {
     );
     assert!(failures.is_empty(), "{}", failures.join("\n"));
 }
+
+/// Parallel boosters flown and separated, against OpenRocket: the Parallel booster staging design in the
+/// configuration of its "Simulation 1", whose two E12 boosters burn with the core's I115 and leave at their
+/// ejection charge (burnout, a 0 s delay). Reference: that simulation's stored flight data (the sustainer's
+/// `maxaltitude`, and the booster set's data branch: its `stageseparation` event and highest point).
+/// Tolerances: the sustainer's apogee within 1 point of the error measured here (-1.3 %; aim 2 %: met); the
+/// separation within 0.01 s of OpenRocket's (both at the boosters' burnout, 2.44 s). The spent boosters' own
+/// flight is reported, not held to OpenRocket's: OpenRocket flies them tumbling (its tumble model from 0.1 s
+/// after the separation, highest point 344 m), apogee as point masses with their estimated axial drag, which
+/// coast far higher (488 m); a tumbling descent is the work of docs/mission-file.md's "not yet" list. Bound:
+/// the measured 488 m within 5 %.
+#[test]
+#[cfg_attr(
+    not(apogee_reference),
+    ignore = "needs the reference data: set APOGEE_REFERENCE_DIR (see README)"
+)]
+fn val_openrocket_parallel_boosters_separating() {
+    let reference = common::reference_dir();
+    let ork = reference.join("library/openrocket/examples/Parallel booster staging.ork");
+    let options = apogee_mission::ork::ImportOptions {
+        motors_dir: Some(reference.join("library/motors")),
+        config: Some("Simulation 1".into()),
+    };
+    let imported = apogee_mission::ork::import_ork_with(&ork, &options).unwrap();
+    let dir = std::env::temp_dir().join(format!("apogee-val-or-boosters-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let mission = dir.join("mission.toml");
+    std::fs::write(&mission, &imported.mission_toml).unwrap();
+    let f = common::fly(&mission);
+    let _ = std::fs::remove_dir_all(&dir);
+    let or = imported.openrocket.unwrap();
+    assert_eq!(or.simulation, "Simulation 1");
+    let err = 100.0 * (f.summary.apogee.altitude_agl_m - or.max_altitude_m) / or.max_altitude_m;
+    let booster = or.bodies.iter().find(|b| b.name == "Booster Set").unwrap();
+    let separation = f.event("booster_set_separation").unwrap().time_s;
+    println!(
+        "apogee {:.1} m ({:.1}): {err:+.1} %; separation {separation:.3} s ({:.3}); boosters: {} bodies, highest {:.0} m ({:.0}), landed {:.1} s ({:.1})",
+        f.summary.apogee.altitude_agl_m,
+        or.max_altitude_m,
+        booster.separation_time_s,
+        f.bodies.len(),
+        f.bodies[0].summary.apogee.altitude_agl_m,
+        booster.max_altitude_m,
+        f.bodies[0].summary.landing.time_s,
+        booster.ground_hit_time_s
+    );
+    assert!((err - -1.3).abs() <= 1.0, "{err:+.2} %, measured -1.3 %");
+    assert!((separation - booster.separation_time_s).abs() <= 0.01);
+    assert_eq!(f.bodies.len(), 2);
+    let highest = f.bodies[0].summary.apogee.altitude_agl_m;
+    assert!((highest - 488.0).abs() <= 0.05 * 488.0, "{highest} m");
+}

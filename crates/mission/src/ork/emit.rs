@@ -377,6 +377,13 @@ pub(crate) fn mission(
                         .filter(|e| e.is_element() && e.attribute("type") == Some("groundhit"))
                         .find_map(|e| e.attribute("time").and_then(|v| v.parse().ok()))
                         .unwrap_or(f64::NAN),
+                    separation_time_s: b
+                        .children()
+                        .filter(|e| {
+                            e.is_element() && e.attribute("type") == Some("stageseparation")
+                        })
+                        .find_map(|e| e.attribute("time").and_then(|v| v.parse().ok()))
+                        .unwrap_or(f64::NAN),
                 })
                 .collect(),
         })

@@ -58,6 +58,8 @@ pub struct StoredBody {
     pub name: String,
     pub max_altitude_m: f64,
     pub ground_hit_time_s: f64,
+    /// Its `stageseparation` event's time (NaN when the branch has none).
+    pub separation_time_s: f64,
 }
 
 /// What an import is asked for beyond the design.
