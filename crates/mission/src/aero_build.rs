@@ -44,6 +44,14 @@ fn launch_guides(g: &GuideSpec) -> apogee_aero::LaunchGuides {
     }
 }
 
+fn fin_profile(p: &FinProfileSpec) -> apogee_aero::FinProfile {
+    match p {
+        FinProfileSpec::Square => apogee_aero::FinProfile::Square,
+        FinProfileSpec::Rounded => apogee_aero::FinProfile::Rounded,
+        FinProfileSpec::Airfoil => apogee_aero::FinProfile::Airfoil,
+    }
+}
+
 fn nose_shape(s: &NoseShapeSpec) -> NoseShape {
     match *s {
         NoseShapeSpec::Conical => NoseShape::Conical,
@@ -174,6 +182,7 @@ pub(crate) fn aero_table(
     cached(cache.map(|c| &c.aero), aero_key, || {
         // The components whose drag is given, by their index in the airframe.
         let mut overrides = Vec::new();
+        let mut profiles = Vec::new();
         let mut components = body_components(source.and_then(|s| s.nose), parts, &mut overrides);
         let max_d = components
             .iter()
@@ -217,6 +226,9 @@ pub(crate) fn aero_table(
             });
             if let Some(cd) = f.drag_override {
                 overrides.push((components.len(), cd));
+            }
+            if let Some(p) = &f.profile {
+                profiles.push((components.len(), fin_profile(p)));
             }
             components.push(Component::Fins {
                 count: f.count,
@@ -291,7 +303,7 @@ pub(crate) fn aero_table(
                 )
             }
             (None, Some(est)) => {
-                use apogee_aero::{BuildupOptions, DragBuildup, FinProfile, Finish};
+                use apogee_aero::{BuildupOptions, DragBuildup, Finish};
                 let options = BuildupOptions {
                     finish: match est.finish {
                         FinishSpec::Polished => Finish::Polished,
@@ -300,11 +312,8 @@ pub(crate) fn aero_table(
                         FinishSpec::Unfinished => Finish::Unfinished,
                         FinishSpec::Rough => Finish::Rough,
                     },
-                    fin_profile: match est.fin_profile {
-                        FinProfileSpec::Square => FinProfile::Square,
-                        FinProfileSpec::Rounded => FinProfile::Rounded,
-                        FinProfileSpec::Airfoil => FinProfile::Airfoil,
-                    },
+                    fin_profile: fin_profile(&est.fin_profile),
+                    fin_profiles: profiles.clone(),
                     nozzle_exit_diameter_m: est.nozzle_exit_diameter_m.or(nozzle_exit_diameter_m),
                     altitude_m: spec.site.elevation_m,
                     launch_guides: est.launch_guides.iter().map(launch_guides).collect(),

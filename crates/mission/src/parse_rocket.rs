@@ -190,9 +190,16 @@ pub(crate) fn parse_parts(t: &Table) -> Result<Parts, MissionError> {
             position_m: f.quantity("position", D::Length, NONNEG)?,
             body_diameter_m: f.opt_quantity("body_diameter", D::Length, POS)?,
             drag_override: f.opt_quantity("drag_override", D::Dimensionless, NONNEG)?,
+            profile: match f.opt_choice("profile", &["square", "rounded", "airfoil"])? {
+                None => None,
+                Some("rounded") => Some(FinProfileSpec::Rounded),
+                Some("airfoil") => Some(FinProfileSpec::Airfoil),
+                Some(_) => Some(FinProfileSpec::Square),
+            },
         });
         f.finish(&[
             "drag_override",
+            "profile",
             "count",
             "root_chord",
             "tip_chord",

@@ -252,6 +252,8 @@ pub struct FinsSpec {
     pub position_m: f64,
     pub body_diameter_m: Option<f64>,
     pub drag_override: Option<f64>,
+    /// The fin set's edge profile when not the drag estimate's `fin_profile`.
+    pub profile: Option<FinProfileSpec>,
 }
 
 #[derive(Debug, Clone, Serialize, PartialEq)]

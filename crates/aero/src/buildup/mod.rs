@@ -84,6 +84,8 @@ pub struct BuildupOptions {
     /// OpenRocket 24.12: an overridden component's friction, pressure and base terms read 0 and its override
     /// is added).
     pub drag_overrides: Vec<(usize, f64)>,
+    /// Fin sets whose edge profile is not `fin_profile`: (index in the airframe's components, profile).
+    pub fin_profiles: Vec<(usize, FinProfile)>,
 }
 
 impl Default for BuildupOptions {
@@ -98,6 +100,7 @@ impl Default for BuildupOptions {
             partially_laminar: false,
             reynolds_length_m: None,
             drag_overrides: Vec::new(),
+            fin_profiles: Vec::new(),
         }
     }
 }
@@ -151,10 +154,9 @@ pub struct DragBuildup {
     /// Nozzle exit area, m^2.
     nozzle_area: f64,
     /// Fin sets: (leading-edge sweep angle, frontal area N t s).
-    fin_sets: Vec<(f64, f64)>,
+    fin_sets: Vec<(f64, f64, FinProfile)>,
     /// Fin sets: (planform area N A_fin, thickness over MAC length t/c).
-    fin_planforms: Vec<(f64, f64)>,
-    fin_profile: FinProfile,
+    fin_planforms: Vec<(f64, f64, FinProfile)>,
     /// Launch guides: (total area, l/d).
     guides: Vec<(f64, f64)>,
     /// Tube fin sets (their pressure drag; their friction is in `friction_area`).
@@ -224,8 +226,17 @@ impl DragBuildup {
                 }
                 fin_wet_corrected += (1.0 + 2.0 * thickness_m / p.mac_length()) * wet;
                 let sweep = (p.sweep_length_m / p.span_m).atan();
-                fin_sets.push((sweep, *count as f64 * thickness_m * p.span_m));
-                fin_planforms.push((*count as f64 * p.area(), thickness_m / p.mac_length()));
+                let profile = options
+                    .fin_profiles
+                    .iter()
+                    .find(|f| f.0 == i)
+                    .map_or(options.fin_profile, |f| f.1);
+                fin_sets.push((sweep, *count as f64 * thickness_m * p.span_m, profile));
+                fin_planforms.push((
+                    *count as f64 * p.area(),
+                    thickness_m / p.mac_length(),
+                    profile,
+                ));
             }
         }
         // The body's wetted area less that of the body components whose drag is given.
@@ -348,7 +359,6 @@ impl DragBuildup {
             nozzle_area,
             fin_sets,
             fin_planforms,
-            fin_profile: options.fin_profile,
             guides,
             tube_fins,
             override_cd,
@@ -403,7 +413,7 @@ impl DragBuildup {
         let fins: f64 = self
             .fin_sets
             .iter()
-            .map(|&(sweep, a)| fin_pressure_cd(m, self.fin_profile, sweep) * a)
+            .map(|&(sweep, a, profile)| fin_pressure_cd(m, profile, sweep) * a)
             .sum::<f64>()
             + self.fin_wave_cd(m) * ar
             + self.tube_fin_pressure_area(m);
@@ -437,17 +447,15 @@ impl DragBuildup {
             .sum()
     }
 
-    /// Thickness wave drag of the fins at `mach`, referred to the reference area: for
+    /// Thickness wave drag of the fins at `mach`, referred to the reference area: for the fin sets of
     /// [`FinProfile::Airfoil`], sum N A_fin [`fin_thickness_wave_cd`](M, t/MAC) / A_ref;
     /// 0 for the flat-plate profiles. Included in [`DragBreakdown::fins`].
     pub fn fin_wave_cd(&self, mach: f64) -> f64 {
-        if self.fin_profile != FinProfile::Airfoil {
-            return 0.0;
-        }
         let m = if mach.is_finite() { mach.max(0.0) } else { 0.0 };
         self.fin_planforms
             .iter()
-            .map(|&(area, tc)| fin_thickness_wave_cd(m, tc) * area)
+            .filter(|p| p.2 == FinProfile::Airfoil)
+            .map(|&(area, tc, _)| fin_thickness_wave_cd(m, tc) * area)
             .sum::<f64>()
             / self.reference_area
     }

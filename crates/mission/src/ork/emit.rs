@@ -527,6 +527,15 @@ pub(crate) fn write_airframe(
             f(position),
             drag_override_line(fs.cd_override)
         );
+        // Each fin set's own cross-section (the drag table's fin_profile is the largest set's).
+        let profile = match fs.profile.as_str() {
+            "rounded" => "rounded",
+            "airfoil" => "airfoil",
+            _ => "square",
+        };
+        // Before the blank line that ends the table.
+        s.pop();
+        let _ = writeln!(s, "profile = \"{profile}\"\n");
     }
 }
 

@@ -115,6 +115,7 @@ pub(crate) fn merge_fins(fins: &[Fins], notes: &mut Vec<String>) -> Vec<Fins> {
                 && a.count + fs.count <= 8
                 && a.cd_override.is_none()
                 && fs.cd_override.is_none()
+                && a.profile == fs.profile
         };
         if let Some(a) = out.iter_mut().find(|a| same(a)) {
             notes.push(format!(
