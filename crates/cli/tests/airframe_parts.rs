@@ -85,3 +85,37 @@ fn a_component_drag_override_replaces_its_estimated_drag() {
         "{e}"
     );
 }
+
+/// A fin set's own edge profile and a component's own finish change the estimated drag, and are refused where
+/// the drag is a given curve.
+#[test]
+fn a_fin_sets_profile_and_a_components_finish_are_its_own() {
+    let load = |tag: &str, text: &str| apogee_mission::load(&temp_mission(tag, text));
+    let m = 0.3;
+    let cd = |ms: &apogee_flight::Mission| ms.vehicle.aero.table.cd0(m, false);
+    let (_, plain) = load("own-plain", &estimated_with("")).unwrap();
+    let fins = |key: &str| {
+        estimated_with("").replace(
+            "position = \"48 in\"",
+            &format!("position = \"48 in\"\n{key}"),
+        )
+    };
+    let (_, airfoil) = load("own-airfoil", &fins("profile = \"airfoil\"")).unwrap();
+    let (_, rough) = load("own-rough", &fins("finish = \"rough\"")).unwrap();
+    // Square edges (the default) have more pressure drag than an airfoil; a rough fin more friction.
+    assert!(cd(&airfoil) < cd(&plain), "{} {}", cd(&airfoil), cd(&plain));
+    assert!(cd(&rough) > cd(&plain), "{} {}", cd(&rough), cd(&plain));
+    let e = load("own-bad", &fins("profile = \"wedge\""))
+        .unwrap_err()
+        .to_string();
+    assert!(e.contains("rocket.fins[0].profile"), "{e}");
+    let given = common::example_text().replace(
+        "position = \"48 in\"",
+        "position = \"48 in\"\nfinish = \"rough\"",
+    );
+    let e = load("own-given", &given).unwrap_err().to_string();
+    assert!(
+        e.contains("rocket.fins[0].finish") && e.contains("estimate = true"),
+        "{e}"
+    );
+}

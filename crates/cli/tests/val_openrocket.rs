@@ -21,7 +21,7 @@ struct Case {
 }
 
 const CASES: &[Case] = &[
-    Case { file: "3D printable nose cone and fins.ork", measured_percent: -4.7, why: "drag estimate (rough finish)" },
+    Case { file: "3D printable nose cone and fins.ork", measured_percent: -3.2, why: "drag estimate (rough and unfinished finishes)" },
     Case { file: "A simple model rocket.ork", measured_percent: -3.4, why: "drag estimate" },
     Case { file: "ARC payload rocket.ork", measured_percent: -0.1, why: "" },
     Case { file: "Airstart timing.ork", measured_percent: 1.6, why: "drag estimate" },

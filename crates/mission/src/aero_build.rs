@@ -44,6 +44,16 @@ fn launch_guides(g: &GuideSpec) -> apogee_aero::LaunchGuides {
     }
 }
 
+fn finish(f: &FinishSpec) -> apogee_aero::Finish {
+    match f {
+        FinishSpec::Polished => apogee_aero::Finish::Polished,
+        FinishSpec::SmoothPaint => apogee_aero::Finish::SmoothPaint,
+        FinishSpec::RegularPaint => apogee_aero::Finish::RegularPaint,
+        FinishSpec::Unfinished => apogee_aero::Finish::Unfinished,
+        FinishSpec::Rough => apogee_aero::Finish::Rough,
+    }
+}
+
 fn fin_profile(p: &FinProfileSpec) -> apogee_aero::FinProfile {
     match p {
         FinProfileSpec::Square => apogee_aero::FinProfile::Square,
@@ -106,11 +116,15 @@ fn body_components(
     nose: Option<&NoseSpec>,
     parts: &[AirframeParts],
     overrides: &mut Vec<(usize, f64)>,
+    finishes: &mut Vec<(usize, apogee_aero::Finish)>,
 ) -> Vec<Component> {
     let mut components = Vec::new();
     if let Some(nose) = nose {
         if let Some(cd) = nose.drag_override {
             overrides.push((components.len(), cd));
+        }
+        if let Some(f) = &nose.finish {
+            finishes.push((components.len(), finish(f)));
         }
         components.push(Component::Nose {
             shape: nose_shape(&nose.shape),
@@ -124,6 +138,9 @@ fn body_components(
             if let Some(cd) = b.drag_override {
                 overrides.push((components.len(), cd));
             }
+            if let Some(f) = &b.finish {
+                finishes.push((components.len(), finish(f)));
+            }
             components.push(Component::BodyTube {
                 length_m: b.length_m,
                 diameter_m: b.diameter_m,
@@ -133,6 +150,9 @@ fn body_components(
         for t in p.transitions {
             if let Some(cd) = t.drag_override {
                 overrides.push((components.len(), cd));
+            }
+            if let Some(f) = &t.finish {
+                finishes.push((components.len(), finish(f)));
             }
             components.push(Component::Transition {
                 length_m: t.length_m,
@@ -183,7 +203,13 @@ pub(crate) fn aero_table(
         // The components whose drag is given, by their index in the airframe.
         let mut overrides = Vec::new();
         let mut profiles = Vec::new();
-        let mut components = body_components(source.and_then(|s| s.nose), parts, &mut overrides);
+        let mut finishes = Vec::new();
+        let mut components = body_components(
+            source.and_then(|s| s.nose),
+            parts,
+            &mut overrides,
+            &mut finishes,
+        );
         let max_d = components
             .iter()
             .map(|c| match c {
@@ -230,6 +256,9 @@ pub(crate) fn aero_table(
             if let Some(p) = &f.profile {
                 profiles.push((components.len(), fin_profile(p)));
             }
+            if let Some(fi) = &f.finish {
+                finishes.push((components.len(), finish(fi)));
+            }
             components.push(Component::Fins {
                 count: f.count,
                 root_chord_m: f.root_chord_m,
@@ -254,6 +283,9 @@ pub(crate) fn aero_table(
             });
             if let Some(cd) = t.drag_override {
                 overrides.push((components.len(), cd));
+            }
+            if let Some(f) = &t.finish {
+                finishes.push((components.len(), finish(f)));
             }
             components.push(Component::TubeFins {
                 count: t.count,
@@ -303,17 +335,12 @@ pub(crate) fn aero_table(
                 )
             }
             (None, Some(est)) => {
-                use apogee_aero::{BuildupOptions, DragBuildup, Finish};
+                use apogee_aero::{BuildupOptions, DragBuildup};
                 let options = BuildupOptions {
-                    finish: match est.finish {
-                        FinishSpec::Polished => Finish::Polished,
-                        FinishSpec::SmoothPaint => Finish::SmoothPaint,
-                        FinishSpec::RegularPaint => Finish::RegularPaint,
-                        FinishSpec::Unfinished => Finish::Unfinished,
-                        FinishSpec::Rough => Finish::Rough,
-                    },
+                    finish: finish(&est.finish),
                     fin_profile: fin_profile(&est.fin_profile),
                     fin_profiles: profiles.clone(),
+                    finishes: finishes.clone(),
                     nozzle_exit_diameter_m: est.nozzle_exit_diameter_m.or(nozzle_exit_diameter_m),
                     altitude_m: spec.site.elevation_m,
                     launch_guides: est.launch_guides.iter().map(launch_guides).collect(),

@@ -76,6 +76,7 @@ pub(crate) fn parse_nose(nose_t: &Table) -> Result<NoseSpec, MissionError> {
         length_m: nose_t.quantity("length", D::Length, POS)?,
         diameter_m: nose_t.quantity("diameter", D::Length, POS)?,
         drag_override: nose_t.opt_quantity("drag_override", D::Dimensionless, NONNEG)?,
+        finish: parse_finish(&nose_t)?,
     };
     nose_t.finish(&[
         "shape",
@@ -85,6 +86,7 @@ pub(crate) fn parse_nose(nose_t: &Table) -> Result<NoseSpec, MissionError> {
         "k",
         "n",
         "drag_override",
+        "finish",
     ])?;
     Ok(nose)
 }
@@ -145,8 +147,9 @@ pub(crate) fn parse_parts(t: &Table) -> Result<Parts, MissionError> {
             diameter_m: b.quantity("diameter", D::Length, POS)?,
             position_m: b.quantity("position", D::Length, NONNEG)?,
             drag_override: b.opt_quantity("drag_override", D::Dimensionless, NONNEG)?,
+            finish: parse_finish(&b)?,
         });
-        b.finish(&["length", "diameter", "position", "drag_override"])?;
+        b.finish(&["length", "diameter", "position", "drag_override", "finish"])?;
     }
     let mut transitions = Vec::new();
     for b in t.tables("transitions")? {
@@ -156,6 +159,7 @@ pub(crate) fn parse_parts(t: &Table) -> Result<Parts, MissionError> {
             aft_diameter_m: b.quantity("aft_diameter", D::Length, NONNEG)?,
             position_m: b.quantity("position", D::Length, NONNEG)?,
             drag_override: b.opt_quantity("drag_override", D::Dimensionless, NONNEG)?,
+            finish: parse_finish(&b)?,
         });
         b.finish(&[
             "length",
@@ -163,6 +167,7 @@ pub(crate) fn parse_parts(t: &Table) -> Result<Parts, MissionError> {
             "aft_diameter",
             "position",
             "drag_override",
+            "finish",
         ])?;
     }
     let mut fins = Vec::new();
@@ -190,6 +195,7 @@ pub(crate) fn parse_parts(t: &Table) -> Result<Parts, MissionError> {
             position_m: f.quantity("position", D::Length, NONNEG)?,
             body_diameter_m: f.opt_quantity("body_diameter", D::Length, POS)?,
             drag_override: f.opt_quantity("drag_override", D::Dimensionless, NONNEG)?,
+            finish: parse_finish(&f)?,
             profile: match f.opt_choice("profile", &["square", "rounded", "airfoil"])? {
                 None => None,
                 Some("rounded") => Some(FinProfileSpec::Rounded),
@@ -199,6 +205,7 @@ pub(crate) fn parse_parts(t: &Table) -> Result<Parts, MissionError> {
         });
         f.finish(&[
             "drag_override",
+            "finish",
             "profile",
             "count",
             "root_chord",
@@ -233,6 +240,7 @@ pub(crate) fn parse_parts(t: &Table) -> Result<Parts, MissionError> {
             position_m: f.quantity("position", D::Length, NONNEG)?,
             body_diameter_m: f.opt_quantity("body_diameter", D::Length, POS)?,
             drag_override: f.opt_quantity("drag_override", D::Dimensionless, NONNEG)?,
+            finish: parse_finish(&f)?,
         });
         f.finish(&[
             "count",
@@ -242,6 +250,7 @@ pub(crate) fn parse_parts(t: &Table) -> Result<Parts, MissionError> {
             "position",
             "body_diameter",
             "drag_override",
+            "finish",
         ])?;
     }
     Ok(Parts {
@@ -252,8 +261,32 @@ pub(crate) fn parse_parts(t: &Table) -> Result<Parts, MissionError> {
     })
 }
 
-/// Refuses a component's `drag_override` on an airframe whose drag is not estimated (`estimated`): a given drag
-/// curve is the whole airframe's, so a component's own value has nothing to replace.
+/// A surface finish key `finish` of the table `t` (`polished`, `smooth_paint`, `regular_paint`, `unfinished`,
+/// `rough`).
+pub(crate) fn parse_finish(t: &Table) -> Result<Option<FinishSpec>, MissionError> {
+    Ok(
+        match t.opt_choice(
+            "finish",
+            &[
+                "polished",
+                "smooth_paint",
+                "regular_paint",
+                "unfinished",
+                "rough",
+            ],
+        )? {
+            None => None,
+            Some("polished") => Some(FinishSpec::Polished),
+            Some("smooth_paint") => Some(FinishSpec::SmoothPaint),
+            Some("unfinished") => Some(FinishSpec::Unfinished),
+            Some("rough") => Some(FinishSpec::Rough),
+            Some(_) => Some(FinishSpec::RegularPaint),
+        },
+    )
+}
+
+/// Refuses a component's `drag_override` or `finish` on an airframe whose drag is not estimated (`estimated`):
+/// a given drag curve is the whole airframe's, so a component's own value has nothing to replace.
 pub(crate) fn check_drag_overrides(
     t: &Table,
     nose: Option<&NoseSpec>,
@@ -263,34 +296,50 @@ pub(crate) fn check_drag_overrides(
     if estimated {
         return Ok(());
     }
-    let found = nose
-        .and_then(|n| {
-            n.drag_override
-                .map(|v| ("nose.drag_override".to_string(), v))
-        })
-        .into_iter()
-        .chain(parts.body_tubes.iter().enumerate().filter_map(|(i, b)| {
-            b.drag_override
-                .map(|v| (format!("body_tubes[{i}].drag_override"), v))
-        }))
-        .chain(parts.transitions.iter().enumerate().filter_map(|(i, b)| {
-            b.drag_override
-                .map(|v| (format!("transitions[{i}].drag_override"), v))
-        }))
-        .chain(parts.fins.iter().enumerate().filter_map(|(i, b)| {
-            b.drag_override
-                .map(|v| (format!("fins[{i}].drag_override"), v))
-        }))
-        .chain(parts.tube_fins.iter().enumerate().filter_map(|(i, b)| {
-            b.drag_override
-                .map(|v| (format!("tube_fins[{i}].drag_override"), v))
-        }))
-        .next();
+    // Each component's own drag keys: (field, value) where given.
+    let keys = |prefix: String, cd: Option<f64>, finish: &Option<FinishSpec>| {
+        let mut v = Vec::new();
+        if let Some(cd) = cd {
+            v.push((format!("{prefix}.drag_override"), cd.to_string()));
+        }
+        if let Some(f) = finish {
+            let name = match f {
+                FinishSpec::Polished => "polished",
+                FinishSpec::SmoothPaint => "smooth_paint",
+                FinishSpec::RegularPaint => "regular_paint",
+                FinishSpec::Unfinished => "unfinished",
+                FinishSpec::Rough => "rough",
+            };
+            v.push((format!("{prefix}.finish"), format!("\"{name}\"")));
+        }
+        v
+    };
+    let mut given = Vec::new();
+    if let Some(n) = nose {
+        given.extend(keys("nose".into(), n.drag_override, &n.finish));
+    }
+    for (i, b) in parts.body_tubes.iter().enumerate() {
+        given.extend(keys(format!("body_tubes[{i}]"), b.drag_override, &b.finish));
+    }
+    for (i, b) in parts.transitions.iter().enumerate() {
+        given.extend(keys(
+            format!("transitions[{i}]"),
+            b.drag_override,
+            &b.finish,
+        ));
+    }
+    for (i, b) in parts.fins.iter().enumerate() {
+        given.extend(keys(format!("fins[{i}]"), b.drag_override, &b.finish));
+    }
+    for (i, b) in parts.tube_fins.iter().enumerate() {
+        given.extend(keys(format!("tube_fins[{i}]"), b.drag_override, &b.finish));
+    }
+    let found = given.into_iter().next();
     match found {
         Some((key, v)) => Err(t.error(
             &key,
             v,
-            "no drag_override unless [rocket.drag] has estimate = true: a given drag curve is the whole airframe's",
+            "no drag_override or finish on a component unless [rocket.drag] has estimate = true: a given drag curve is the whole airframe's",
         )),
         None => Ok(()),
     }

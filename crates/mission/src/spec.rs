@@ -209,6 +209,8 @@ pub struct NoseSpec {
     pub length_m: f64,
     pub diameter_m: f64,
     pub drag_override: Option<f64>,
+    /// The component's surface when not the drag estimate's `finish`.
+    pub finish: Option<FinishSpec>,
 }
 
 #[derive(Debug, Clone, Serialize, PartialEq)]
@@ -218,6 +220,8 @@ pub struct BodyTubeSpec {
     pub position_m: f64,
     /// The component's drag coefficient in place of its estimated one (`drag_override`).
     pub drag_override: Option<f64>,
+    /// The component's surface when not the drag estimate's `finish`.
+    pub finish: Option<FinishSpec>,
 }
 
 #[derive(Debug, Clone, Serialize, PartialEq)]
@@ -227,6 +231,8 @@ pub struct TransitionSpec {
     pub aft_diameter_m: f64,
     pub position_m: f64,
     pub drag_override: Option<f64>,
+    /// The component's surface when not the drag estimate's `finish`.
+    pub finish: Option<FinishSpec>,
 }
 
 #[derive(Debug, Clone, Serialize, PartialEq)]
@@ -238,6 +244,8 @@ pub struct TubeFinsSpec {
     pub position_m: f64,
     pub body_diameter_m: Option<f64>,
     pub drag_override: Option<f64>,
+    /// The component's surface when not the drag estimate's `finish`.
+    pub finish: Option<FinishSpec>,
 }
 
 #[derive(Debug, Clone, Serialize, PartialEq)]
@@ -252,6 +260,8 @@ pub struct FinsSpec {
     pub position_m: f64,
     pub body_diameter_m: Option<f64>,
     pub drag_override: Option<f64>,
+    /// The component's surface when not the drag estimate's `finish`.
+    pub finish: Option<FinishSpec>,
     /// The fin set's edge profile when not the drag estimate's `fin_profile`.
     pub profile: Option<FinProfileSpec>,
 }

@@ -11,16 +11,16 @@ use super::friction::{cf_compressible_with, cf_roughness_limited, AirState};
 use super::MIN_FRICTION_MACH;
 
 /// What the friction term of an estimated drag table needs to follow the flight's air.
-#[derive(Debug, Clone, Copy, PartialEq)]
+#[derive(Debug, Clone, PartialEq)]
 pub struct FrictionModel {
     /// Rocket length, m (the Reynolds number's length).
     length_m: f64,
-    /// The incompressible roughness-limited C_f of the finish on that length (a constant of the geometry).
-    roughness_limited: f64,
     /// Whether the boundary layer is partially laminar (a perfect finish).
     partially_laminar: bool,
-    /// Wetted area corrected for the bodies' and fins' thickness, over the reference area.
-    friction_area_over_reference: f64,
+    /// Per finish: the incompressible roughness-limited C_f of its roughness on that length (a constant of
+    /// the geometry), and the wetted area of that finish corrected for the bodies' and fins' thickness, over
+    /// the reference area.
+    groups: Vec<(f64, f64)>,
     /// The air the table was built in.
     table_air: AirState,
 }
@@ -36,11 +36,30 @@ impl FrictionModel {
         friction_area_over_reference: f64,
         table_air: AirState,
     ) -> Self {
+        Self::with_finishes(
+            length_m,
+            partially_laminar,
+            &[(roughness_m, friction_area_over_reference)],
+            table_air,
+        )
+    }
+
+    /// The model of a rocket whose components have several finishes: (roughness, corrected wetted area over
+    /// the reference area) per finish, each with its own roughness-limited C_f (OpenRocket computes C_f per
+    /// component, Niskanen 2013, sec. 3.4.1).
+    pub fn with_finishes(
+        length_m: f64,
+        partially_laminar: bool,
+        finishes: &[(f64, f64)],
+        table_air: AirState,
+    ) -> Self {
         FrictionModel {
             length_m,
-            roughness_limited: cf_roughness_limited(roughness_m, length_m),
             partially_laminar,
-            friction_area_over_reference,
+            groups: finishes
+                .iter()
+                .map(|&(roughness_m, area)| (cf_roughness_limited(roughness_m, length_m), area))
+                .collect(),
             table_air,
         }
     }
@@ -49,23 +68,26 @@ impl FrictionModel {
     /// kinematic viscosity `nu`, with the table's floor of Mach 0.01 on the Reynolds number.
     fn cd(&self, mach: f64, a: f64, nu: f64) -> f64 {
         let reynolds = mach.max(MIN_FRICTION_MACH) * a * self.length_m / nu;
-        cf_compressible_with(
-            reynolds,
-            mach,
-            self.roughness_limited,
-            self.partially_laminar,
-        ) * self.friction_area_over_reference
+        self.groups
+            .iter()
+            .map(|&(limited, area)| {
+                cf_compressible_with(reynolds, mach, limited, self.partially_laminar) * area
+            })
+            .sum()
     }
 
     /// The model of this airframe with `count` bodies of model `other` attached beside it (pods): their
     /// friction areas add, on this airframe's Reynolds length and finish (OpenRocket sums the friction of every
     /// component on one Reynolds number, Niskanen 2013, sec. 3.4.1, eq. 3.85).
     pub fn with_attached(&self, other: &FrictionModel, count: f64) -> FrictionModel {
-        FrictionModel {
-            friction_area_over_reference: self.friction_area_over_reference
-                + count * other.friction_area_over_reference,
-            ..*self
-        }
+        let mut m = self.clone();
+        m.groups.extend(
+            other
+                .groups
+                .iter()
+                .map(|&(limited, area)| (limited, count * area)),
+        );
+        m
     }
 
     /// dC_D at `mach` in the flight's air (speed of sound, kinematic viscosity) relative to the table's air:

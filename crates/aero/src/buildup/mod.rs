@@ -86,6 +86,10 @@ pub struct BuildupOptions {
     pub drag_overrides: Vec<(usize, f64)>,
     /// Fin sets whose edge profile is not `fin_profile`: (index in the airframe's components, profile).
     pub fin_profiles: Vec<(usize, FinProfile)>,
+    /// Components whose surface is not `finish`: (index in the airframe's components, finish). Each finish's
+    /// friction has its own roughness-limited C_f, as OpenRocket computes C_f per component (Niskanen 2013,
+    /// sec. 3.4.1).
+    pub finishes: Vec<(usize, Finish)>,
 }
 
 impl Default for BuildupOptions {
@@ -101,6 +105,7 @@ impl Default for BuildupOptions {
             reynolds_length_m: None,
             drag_overrides: Vec::new(),
             fin_profiles: Vec::new(),
+            finishes: Vec::new(),
         }
     }
 }
@@ -136,11 +141,13 @@ impl DragBreakdown {
 pub struct DragBuildup {
     reference_area: f64,
     length: f64,
+    /// The airframe's finish's roughness, m (the tube fins' inside).
     roughness: f64,
     partially_laminar: bool,
     air: AirState,
-    /// Friction area sum (1 + 1/(2 f_B)) A_wet,body + sum (1 + 2t/c) A_wet,fins, m^2.
-    friction_area: f64,
+    /// Friction area sum (1 + 1/(2 f_B)) A_wet,body + sum (1 + 2t/c) A_wet,fins + A_wet,tube fins, m^2, per
+    /// finish: (roughness, area).
+    friction_areas: Vec<(f64, f64)>,
     /// Nose and shoulder wave-drag curves with their frontal areas.
     noses: Vec<(NosePressure, f64)>,
     /// Boattails: (length, fore diameter, aft diameter, frontal area).
@@ -256,8 +263,33 @@ impl DragBuildup {
             .filter_map(|(_, c)| c.tube_fins())
             .collect();
         let tube_wet: f64 = tube_fins.iter().map(|t| t.wetted_area()).sum();
-        let friction_area =
-            (1.0 + 1.0 / (2.0 * fineness)) * body_wet + fin_wet_corrected + tube_wet;
+        let body_factor = 1.0 + 1.0 / (2.0 * fineness);
+        let friction_area = body_factor * body_wet + fin_wet_corrected + tube_wet;
+        // The components of another finish: their friction areas move to that finish's roughness.
+        let mut friction_areas = vec![(options.finish.roughness_m(), friction_area)];
+        for &(i, finish) in &options.finishes {
+            let Some(c) = airframe.components.get(i) else {
+                continue;
+            };
+            if overridden(i) {
+                continue;
+            }
+            let area = match c {
+                Component::Fins { thickness_m, .. } => c.fin_planform().map_or(0.0, |p| {
+                    let wet = 2.0 * c.fin_count() as f64 * p.area();
+                    (1.0 + 2.0 * thickness_m / p.mac_length()) * wet
+                }),
+                Component::TubeFins { .. } => c.tube_fins().map_or(0.0, |t| t.wetted_area()),
+                _ => body_factor * c.lateral_area(),
+            };
+            let r = finish.roughness_m();
+            friction_areas[0].1 -= area;
+            match friction_areas[1..].iter_mut().find(|g| g.0 == r) {
+                Some(g) => g.1 += area,
+                None => friction_areas.push((r, area)),
+            }
+        }
+        friction_areas[0].1 = friction_areas[0].1.max(0.0);
 
         // Body pressure terms, fore to aft.
         let mut noses = Vec::new();
@@ -350,7 +382,7 @@ impl DragBuildup {
             roughness: options.finish.roughness_m(),
             partially_laminar: options.partially_laminar,
             air,
-            friction_area,
+            friction_areas,
             noses,
             boattails,
             step_up_area,
@@ -367,11 +399,15 @@ impl DragBuildup {
 
     /// The friction term's inputs, for following the flight's own air ([`FrictionModel`]).
     pub fn friction_model(&self) -> FrictionModel {
-        FrictionModel::new(
+        let per_reference: Vec<(f64, f64)> = self
+            .friction_areas
+            .iter()
+            .map(|&(r, a)| (r, a / self.reference_area))
+            .collect();
+        FrictionModel::with_finishes(
             self.length,
-            self.roughness,
             self.partially_laminar,
-            self.friction_area / self.reference_area,
+            &per_reference,
             self.air,
         )
     }
@@ -389,14 +425,15 @@ impl DragBuildup {
         // The Reynolds number is taken at no less than Mach 0.01 (3.4 m/s at sea level). Below it the rocket
         // is still on the pad, and OpenRocket's low-Reynolds constant (C_f = 1.48e-2 under R = 1e4, eq. 3.81)
         // would multiply the friction several times over across the first table interval.
-        let cf = cf_compressible(
-            self.reynolds(m.max(MIN_FRICTION_MACH)),
-            m,
-            self.roughness,
-            self.length,
-            self.partially_laminar,
-        );
-        let friction = cf * self.friction_area / ar;
+        let reynolds = self.reynolds(m.max(MIN_FRICTION_MACH));
+        let friction = self
+            .friction_areas
+            .iter()
+            .map(|&(roughness, area)| {
+                cf_compressible(reynolds, m, roughness, self.length, self.partially_laminar) * area
+            })
+            .sum::<f64>()
+            / ar;
         let mut pressure: f64 = self.noses.iter().map(|(n, a)| n.cd(m) * a).sum::<f64>();
         pressure += self
             .boattails

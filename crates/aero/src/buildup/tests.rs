@@ -249,3 +249,38 @@ fn a_component_with_a_given_drag_gives_that_in_place_of_its_own() {
     assert_eq!((f.base, f.pressure), (p.base, p.pressure));
     assert!((f.total() - (f.friction + f.pressure + f.base + f.protuberances + 0.1)).abs() < 1e-15);
 }
+
+#[test]
+fn a_component_of_another_finish_takes_its_own_roughness() {
+    // The simple rocket's body tube (component 1) rough, the rest polished: more friction than all polished,
+    // less than all rough, and the friction model follows the same split.
+    let a = simple_rocket(0.0);
+    let with = |finish, finishes: Vec<(usize, Finish)>| {
+        DragBuildup::new(
+            &a,
+            &BuildupOptions {
+                finish,
+                finishes,
+                ..BuildupOptions::default()
+            },
+        )
+    };
+    let m = 0.3;
+    let polished = with(Finish::Polished, vec![]).breakdown(m, false).friction;
+    let rough = with(Finish::Rough, vec![]).breakdown(m, false).friction;
+    let mixed = with(Finish::Polished, vec![(1, Finish::Rough)]);
+    let f = mixed.breakdown(m, false).friction;
+    assert!(polished < f && f < rough, "{polished} {f} {rough}");
+    // The tube is most of the wetted area: most of the way from polished to rough.
+    assert!((f - polished) / (rough - polished) > 0.5);
+    // All components given the airframe's own finish change nothing.
+    let same = with(Finish::Rough, vec![(0, Finish::Rough), (1, Finish::Rough)]);
+    assert!((same.breakdown(m, false).friction - rough).abs() < 1e-15);
+    let air = AirState::isa(0.0);
+    assert_eq!(
+        mixed
+            .friction_model()
+            .correction(m, air.speed_of_sound_m_s, air.kinematic_viscosity_m2_s),
+        0.0
+    );
+}

@@ -96,6 +96,14 @@ impl Component {
         !matches!(self, Component::Fins { .. } | Component::TubeFins { .. })
     }
 
+    /// The number of fins of a fin set (0 for other components).
+    pub fn fin_count(&self) -> u32 {
+        match *self {
+            Component::Fins { count, .. } => count,
+            _ => 0,
+        }
+    }
+
     /// The tube fin set, for tube fins.
     pub fn tube_fins(&self) -> Option<TubeFinSet> {
         match *self {

@@ -76,7 +76,7 @@ impl AeroTable {
         if axial {
             t.friction = match (&self.friction, &pod.friction) {
                 (Some(f), Some(g)) => Some(f.with_attached(g, n)),
-                (f, _) => *f,
+                (f, _) => f.clone(),
             };
         }
         Ok(t)

@@ -260,9 +260,10 @@ pub(crate) fn mission(
     let _ = writeln!(s, "length = {}", f(nose.len));
     let _ = writeln!(
         s,
-        "diameter = {}{}\n",
+        "diameter = {}{}{}\n",
         f(2.0 * nr),
-        drag_override_line(nose.cd_override)
+        drag_override_line(nose.cd_override),
+        finish_line(mixed_finishes(&top_parts_all, &top_fins_all), &nose.finish)
     );
     let top_parts: Vec<_> = parts[1..]
         .iter()
@@ -275,7 +276,10 @@ pub(crate) fn mission(
         .filter(|f| top_stages.contains(&f.stage))
         .cloned()
         .collect();
-    write_airframe(&mut s, "rocket", &top_parts, &top_fins, 0.0, &mut notes);
+    let mixed = mixed_finishes(&top_parts_all, &top_fins_all);
+    write_airframe(
+        &mut s, "rocket", &top_parts, &top_fins, 0.0, mixed, &mut notes,
+    );
     let top_tubes: Vec<_> = d
         .tube_fins
         .iter()
@@ -415,13 +419,7 @@ pub(crate) fn drag_options(parts: &[super::design::Part], fins: &[super::design:
         .max_by_key(|c| c.1)
         .map(|c| c.0)
         .unwrap_or("normal");
-    let finish = match most {
-        "rough" => "rough",
-        "unfinished" => "unfinished",
-        "smooth" => "smooth_paint",
-        "polished" | "mirror" => "polished",
-        _ => "regular_paint",
-    };
+    let finish = finish_name(most);
     let profile = fins
         .iter()
         .max_by(|a, b| {
@@ -437,14 +435,49 @@ pub(crate) fn drag_options(parts: &[super::design::Part], fins: &[super::design:
     format!("finish = \"{finish}\"\nfin_profile = \"{profile}\"")
 }
 
+/// The mission's name of an OpenRocket finish (rough 500 um, unfinished 150 um, normal 60 um, smooth 20 um,
+/// polished and mirror 2 um: the same roughness heights as apogee's finishes).
+pub(crate) fn finish_name(openrocket: &str) -> &'static str {
+    match openrocket {
+        "rough" => "rough",
+        "unfinished" => "unfinished",
+        "smooth" => "smooth_paint",
+        "polished" | "mirror" => "polished",
+        _ => "regular_paint",
+    }
+}
+
+/// `\nfinish = "<finish>"` for a component when its airframe's components are not all of one finish (`mixed`).
+pub(crate) fn finish_line(mixed: bool, openrocket: &str) -> String {
+    if mixed {
+        format!("\nfinish = \"{}\"", finish_name(openrocket))
+    } else {
+        String::new()
+    }
+}
+
+/// Whether the parts and fin sets of an airframe have more than one finish.
+pub(crate) fn mixed_finishes(parts: &[super::design::Part], fins: &[super::design::Fins]) -> bool {
+    let mut names = parts
+        .iter()
+        .map(|p| finish_name(&p.finish))
+        .chain(fins.iter().map(|f| finish_name(&f.finish)));
+    match names.next() {
+        Some(first) => names.any(|n| n != first),
+        None => false,
+    }
+}
+
 /// The body tubes, transitions and fin sets of an airframe table (`rocket` or `stages`), positions `offset`
 /// aft of the nose tip taken off.
+/// Each component gets its own `finish` when `mixed` (its airframe's components are not all of one finish).
 pub(crate) fn write_airframe(
     s: &mut String,
     table: &str,
     parts: &[super::design::Part],
     fins: &[super::design::Fins],
     offset: f64,
+    mixed: bool,
     notes: &mut Vec<String>,
 ) {
     for p in parts {
@@ -470,11 +503,12 @@ pub(crate) fn write_airframe(
             let _ = writeln!(s, "[[{table}.body_tubes]]        # {}", q(&p.name));
             let _ = writeln!(
                 s,
-                "position = {}\nlength = {}\ndiameter = {}{}\n",
+                "position = {}\nlength = {}\ndiameter = {}{}{}\n",
                 f(p.top - offset),
                 f(p.len),
                 f(2.0 * ra),
-                drag_override_line(p.cd_override)
+                drag_override_line(p.cd_override),
+                finish_line(mixed, &p.finish)
             );
         } else {
             if p.kind == "transition" && !matches!(p.shape, Some(Shape::Conical)) {
@@ -487,12 +521,13 @@ pub(crate) fn write_airframe(
             let _ = writeln!(s, "[[{table}.transitions]]       # {}", q(&p.name));
             let _ = writeln!(
                 s,
-                "position = {}\nlength = {}\nfore_diameter = {}\naft_diameter = {}{}\n",
+                "position = {}\nlength = {}\nfore_diameter = {}\naft_diameter = {}{}{}\n",
                 f(p.top - offset),
                 f(p.len),
                 f(2.0 * rf),
                 f(2.0 * ra),
-                drag_override_line(p.cd_override)
+                drag_override_line(p.cd_override),
+                finish_line(mixed, &p.finish)
             );
         }
     }
@@ -527,6 +562,10 @@ pub(crate) fn write_airframe(
             f(position),
             drag_override_line(fs.cd_override)
         );
+        if mixed {
+            s.pop();
+            let _ = writeln!(s, "finish = \"{}\"\n", finish_name(&fs.finish));
+        }
         // Each fin set's own cross-section (the drag table's fin_profile is the largest set's).
         let profile = match fs.profile.as_str() {
             "rounded" => "rounded",

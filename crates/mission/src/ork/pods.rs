@@ -7,7 +7,7 @@ use std::fmt::Write as _;
 use roxmltree::Node;
 
 use super::design::{elements, read_body_parts, read_inner, separation_of, Design, Separation};
-use super::emit::{f, q, slug, write_airframe, write_nose_shape, write_parachutes};
+use super::emit::{f, q, slug, write_nose_shape, write_parachutes};
 use super::shapes;
 use super::staged::{write_motor, StageMotor};
 use super::xml::{child, name, num};
@@ -213,7 +213,8 @@ pub(crate) fn write_pods(
             .filter(|p| p.fore_r.unwrap_or(0.0) > 0.0 || p.aft_r.unwrap_or(0.0) > 0.0)
             .cloned()
             .collect();
-        write_airframe(s, &t, &parts, &pd.fins, 0.0, notes);
+        let mixed = super::emit::mixed_finishes(&pd.parts, &pd.fins);
+        super::emit::write_airframe(s, &t, &parts, &pd.fins, 0.0, mixed, notes);
         super::emit::write_tube_fins(s, &t, &pd.tube_fins, 0.0);
         if let Some(m) = motor {
             write_motor(

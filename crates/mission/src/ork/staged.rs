@@ -15,7 +15,7 @@ use std::fmt::Write as _;
 use roxmltree::Node;
 
 use super::design::{Design, Motor};
-use super::emit::{f, q, slug, write_airframe, write_parachutes};
+use super::emit::{f, q, slug, write_parachutes};
 use super::shapes;
 use super::xml::{child, text};
 use super::ImportOptions;
@@ -514,7 +514,8 @@ pub(crate) fn write_stages(
             "\n[stages.drag]                # the spent stage alone, estimated from its geometry\nestimate = true\n{}\n",
             super::emit::drag_options(&parts, &fins)
         );
-        write_airframe(s, "stages", &parts, &fins, top, notes);
+        let mixed = super::emit::mixed_finishes(&parts, &fins);
+        super::emit::write_airframe(s, "stages", &parts, &fins, top, mixed, notes);
         let tubes: Vec<_> = d
             .tube_fins
             .iter()
