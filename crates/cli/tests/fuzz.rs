@@ -477,7 +477,7 @@ fn flight_invariants(m: &apogee_flight::Mission, f: &apogee_flight::Flight) -> R
             .map_or(&m.vehicle, |st| &st.upper)
     };
     for b in &f.bodies {
-        let Some(st) = m.stages.iter().find(|st| st.name == b.name) else {
+        let Some(st) = m.stages.iter().find(|st| st.body_names().contains(&b.name)) else {
             return Err(format!("a body {:?} of no stage", b.name));
         };
         let dry = st.spent.mass_state(1e9).mass_kg;

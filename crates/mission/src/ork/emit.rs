@@ -234,7 +234,7 @@ pub(crate) fn mission(
             let _ = writeln!(s, "height = {}\n", f(h));
         }
     }
-    notes.push("drag: OpenRocket computes it itself and the .ork holds none; written as estimate = true (apogee's drag build-up from the geometry, with the finish most of the components have and the fin cross-section of the largest fin set): replace it with a measured or RASAero curve if you have one".to_string());
+    notes.push("drag: OpenRocket computes it itself and the .ork holds none; written as estimate = true (apogee's drag build-up from the geometry, with each component's finish and each fin set's cross-section): replace it with a measured or RASAero curve if you have one".to_string());
 
     if nose.len <= 0.0 {
         return Err(model(

@@ -68,17 +68,43 @@ pub(crate) fn fin_set(d: &mut Design, c: Node, tag: &str, ctop: f64) -> Fins {
             )
         };
         let (r0, r1) = xs(&|y| y.abs() <= eps);
-        let (t0, t1) = xs(&|y| y >= span - eps);
-        if r1 > r0 && t1.is_finite() && span > 0.0 {
-            f.root = r1 - r0;
-            f.tip = (t1 - t0).max(0.0);
-            f.sweep = t0 - r0;
+        // The polygon's area and the x of its centroid (the shoelace formulas).
+        let (mut area, mut moment) = (0.0, 0.0);
+        for (k, &(x0, y0)) in pts.iter().enumerate() {
+            let (x1, y1) = pts[(k + 1) % pts.len()];
+            let cross = x0 * y1 - x1 * y0;
+            area += cross / 2.0;
+            moment += (x0 + x1) * cross / 6.0;
+        }
+        let centroid = if area != 0.0 { moment / area } else { 0.0 };
+        let area = area.abs();
+        if r1 > r0 && span > 0.0 && area > 0.0 {
+            // The trapezoid of the same root chord, span, area and area centroid: its tip chord from the area,
+            // (c_r + c_t) s / 2 = A, and its sweep from the centroid of a trapezoid,
+            // x = (m (c_r + 2 c_t) + c_r^2 + c_r c_t + c_t^2) / (3 (c_r + c_t)) (standard plane-figure formula).
+            let root = r1 - r0;
+            let tip = (2.0 * area / span - root).max(0.0);
+            let xc = centroid - r0;
+            let sweep = (3.0 * (root + tip) * xc - (root * root + root * tip + tip * tip))
+                / (root + 2.0 * tip);
+            f.root = root;
+            f.tip = tip;
+            f.sweep = if sweep.is_finite() { sweep } else { 0.0 };
             f.position = ctop + r0;
+        } else {
+            let (t0, t1) = xs(&|y| y >= span - eps);
+            if r1 > r0 && t1.is_finite() && span > 0.0 {
+                f.root = r1 - r0;
+                f.tip = (t1 - t0).max(0.0);
+                f.sweep = t0 - r0;
+                f.position = ctop + r0;
+            }
         }
         f.span = span;
         d.notes.push(format!(
-            "fin set \"{nm}\": free-form fins ({} points) approximated by the trapezoid through their root, tip and span: root {:.4} m, tip {:.4} m, span {:.4} m, sweep {:.4} m",
+            "fin set \"{nm}\": free-form fins ({} points) approximated by the trapezoid of their root chord, span, area ({:.6} m^2) and area centroid: root {:.4} m, tip {:.4} m, span {:.4} m, sweep {:.4} m",
             pts.len(),
+            area,
             f.root,
             f.tip,
             f.span,
@@ -162,5 +188,33 @@ mod tests {
             ..one.clone()
         };
         assert_eq!(merge_fins(&[one, other], &mut notes).len(), 2);
+    }
+
+    /// A free-form fin becomes the trapezoid of its root chord, span, area and area centroid: the three-stage
+    /// example's booster fin (0,0), (0.025,0.03), (0.105,0.04), (0.08,0), whose tip is a single point.
+    #[test]
+    fn a_free_form_fin_keeps_its_area_and_centroid() {
+        let xml = r#"<freeformfinset><name>f</name><fincount>3</fincount><thickness>0.002</thickness>
+            <finpoints><point x="0.0" y="0.0"/><point x="0.025" y="0.03"/><point x="0.105" y="0.04"/>
+            <point x="0.08" y="0.0"/></finpoints></freeformfinset>"#;
+        let doc = roxmltree::Document::parse(xml).unwrap();
+        let mut d = Design::default();
+        let f = fin_set(&mut d, doc.root_element(), "freeformfinset", 1.0);
+        // Shoelace: 0.5 |sum (x_i y_{i+1} - x_{i+1} y_i)| = 0.002675 m^2.
+        let area = (f.root + f.tip) / 2.0 * f.span;
+        assert!((area - 0.002675).abs() < 1e-9, "{area}");
+        assert_eq!((f.root, f.span, f.position), (0.08, 0.04, 1.0));
+        // The polygon's centroid x, and the trapezoid's from the plane-figure formula.
+        let pts = [(0.0, 0.0), (0.025, 0.03), (0.105, 0.04), (0.08, 0.0)];
+        let (mut a2, mut m6) = (0.0, 0.0);
+        for k in 0..4 {
+            let ((x0, y0), (x1, y1)) = (pts[k], pts[(k + 1) % 4]);
+            a2 += x0 * y1 - x1 * y0;
+            m6 += (x0 + x1) * (x0 * y1 - x1 * y0);
+        }
+        let xc = m6 / (3.0 * a2);
+        let (r, t, sw) = (f.root, f.tip, f.sweep);
+        let trapezoid = (sw * (r + 2.0 * t) + r * r + r * t + t * t) / (3.0 * (r + t));
+        assert!((trapezoid - xc).abs() < 1e-12, "{trapezoid} {xc}");
     }
 }
