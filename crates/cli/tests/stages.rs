@@ -436,3 +436,23 @@ fn monte_carlo_analyses_each_bodys_landing() {
     assert!(dir.join("landing_map-booster.svg").exists());
     std::fs::remove_dir_all(&dir).unwrap();
 }
+
+/// A stage's launch lugs, in its own drag estimate, count in the stack's drag while it is attached and leave
+/// with it: the stack's estimated drag rises, the vehicle above it does not.
+#[test]
+fn a_stages_launch_lugs_count_while_it_is_attached() {
+    let with_lug = |lug: &str| {
+        example_here().replace(
+            "drag = 1.1                  # the spent booster alone, falling as a point mass: a blunt-nosed finned tube",
+            &format!("[stages.drag]\nestimate = true\n{lug}"),
+        )
+    };
+    let (_, plain) = apogee_mission::load(&temp_mission("lug-none", &with_lug(""))).unwrap();
+    let lug = "[[stages.drag.launch_lugs]]\nouter_diameter = \"10 mm\"\ninner_diameter = \"8 mm\"\nlength = \"40 mm\"\n";
+    let (_, lugged) = apogee_mission::load(&temp_mission("lug-one", &with_lug(lug))).unwrap();
+    let m = 0.3;
+    let cd = |v: &apogee_flight::Vehicle| v.aero.table.cd0(m, false);
+    assert!(cd(&lugged.vehicle) > cd(&plain.vehicle) + 1e-4);
+    assert_eq!(cd(&lugged.stages[0].upper), cd(&plain.stages[0].upper));
+    assert!(cd(&lugged.stages[0].spent) > cd(&plain.stages[0].spent));
+}

@@ -35,7 +35,7 @@ const CASES: &[Case] = &[
     Case { file: "Pods--powered with recovery deployment.ork", measured_percent: -3.1, why: "a booster-only configuration with powered single pods at 120 degrees: flown axially symmetric" },
     Case { file: "Simulation extensions.ork", measured_percent: -0.3, why: "" },
     Case { file: "Simulation scripting.ork", measured_percent: -0.4, why: "" },
-    Case { file: "Three stage low power rocket.ork", measured_percent: -8.3, why: "drag estimate of the small stages (its booster's free-form fins, now of their true area, add drag and mass)" },
+    Case { file: "Three stage low power rocket.ork", measured_percent: -4.2, why: "drag estimate of the small stages" },
     Case { file: "Tube fin rocket.ork", measured_percent: -0.1, why: "" },
     Case { file: "Two stage high power rocket.ork", measured_percent: -2.4, why: "" },
 ];

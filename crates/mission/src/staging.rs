@@ -54,9 +54,19 @@ pub(crate) fn build_stages(
             reference_diameter_m: r.reference_diameter_m,
             reynolds_length_m: None,
         };
+        // Estimated from the stack's geometry with `[rocket.drag]`'s options, and the launch guides of every
+        // stage attached (each stage's own drag estimate lists its own).
+        let mut estimated = r.drag.clone();
+        if let Some(est) = &mut estimated.estimate {
+            for s in &spec.stages[..=i] {
+                if let Some(own) = &s.drag.estimate {
+                    est.launch_guides.extend(own.launch_guides.iter().cloned());
+                }
+            }
+        }
         let (drag, drag_field, drag_key) = match &st.stack_drag {
             Some(d) => (d, field.clone(), "stack_drag"),
-            None => (&r.drag, "rocket".to_string(), "drag"),
+            None => (&estimated, "rocket".to_string(), "drag"),
         };
         let table = aero_table(
             spec,

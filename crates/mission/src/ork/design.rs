@@ -129,8 +129,8 @@ pub(crate) struct Design {
     pub tube_fins: Vec<TubeFins>,
     pub lugs: Vec<(f64, f64)>,
     pub buttons: Vec<f64>,
-    /// Each launch lug's (outer radius, inner radius, length), m, for the drag build-up.
-    pub lug_sizes: Vec<(f64, f64, f64)>,
+    /// Each launch lug's (stage, outer radius, inner radius, length), m, for the drag build-up.
+    pub lug_sizes: Vec<(usize, f64, f64, f64)>,
     /// Each rail button's (outer diameter, height), m, when the file gives them.
     pub button_sizes: Vec<(f64, f64)>,
     pub motors: Vec<Motor>,
@@ -473,8 +473,12 @@ fn read_children(
             "launchlug" => {
                 let r = num(c, "radius").unwrap_or(0.0);
                 d.lugs.push((ctop, ctop + clen));
-                d.lug_sizes
-                    .push((r, (r - num(c, "thickness").unwrap_or(0.0)).max(0.0), clen));
+                d.lug_sizes.push((
+                    d.current_stage,
+                    r,
+                    (r - num(c, "thickness").unwrap_or(0.0)).max(0.0),
+                    clen,
+                ));
                 (
                     vec![shapes::tube(
                         rho,

@@ -218,14 +218,7 @@ pub(crate) fn mission(
         .cloned()
         .collect();
     let _ = writeln!(s, "{}\n", drag_options(&top_parts_all, &top_fins_all));
-    for &(ro, ri, len) in &d.lug_sizes {
-        if ro > 0.0 && len > 0.0 {
-            let _ = writeln!(s, "[[rocket.drag.launch_lugs]]");
-            let _ = writeln!(s, "outer_diameter = {}", f(2.0 * ro));
-            let _ = writeln!(s, "inner_diameter = {}", f(2.0 * ri));
-            let _ = writeln!(s, "length = {}\n", f(len));
-        }
-    }
+    write_launch_lugs(&mut s, "rocket.drag", &d.lug_sizes, &top_stages);
     if let Some(&(od, h)) = d.button_sizes.first() {
         if od > 0.0 && h > 0.0 {
             let _ = writeln!(s, "[rocket.drag.rail_buttons]");
@@ -433,6 +426,23 @@ pub(crate) fn drag_options(parts: &[super::design::Part], fins: &[super::design:
         })
         .unwrap_or("square");
     format!("finish = \"{finish}\"\nfin_profile = \"{profile}\"")
+}
+
+/// `[[<table>.launch_lugs]]` for each launch lug of `lugs` on one of `stages`.
+pub(crate) fn write_launch_lugs(
+    s: &mut String,
+    table: &str,
+    lugs: &[(usize, f64, f64, f64)],
+    stages: &[usize],
+) {
+    for &(_, ro, ri, len) in lugs.iter().filter(|l| stages.contains(&l.0)) {
+        if ro > 0.0 && len > 0.0 {
+            let _ = writeln!(s, "[[{table}.launch_lugs]]");
+            let _ = writeln!(s, "outer_diameter = {}", f(2.0 * ro));
+            let _ = writeln!(s, "inner_diameter = {}", f(2.0 * ri));
+            let _ = writeln!(s, "length = {}\n", f(len));
+        }
+    }
 }
 
 /// The mission's name of an OpenRocket finish (rough 500 um, unfinished 150 um, normal 60 um, smooth 20 um,

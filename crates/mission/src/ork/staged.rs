@@ -514,6 +514,8 @@ pub(crate) fn write_stages(
             "\n[stages.drag]                # the spent stage alone, estimated from its geometry\nestimate = true\n{}\n",
             super::emit::drag_options(&parts, &fins)
         );
+        // Its launch lugs: in its own drag, and in the stack's while it is attached.
+        super::emit::write_launch_lugs(s, "stages.drag", &d.lug_sizes, &[k]);
         let mixed = super::emit::mixed_finishes(&parts, &fins);
         super::emit::write_airframe(s, "stages", &parts, &fins, top, mixed, notes);
         let tubes: Vec<_> = d
