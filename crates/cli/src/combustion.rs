@@ -437,7 +437,7 @@ fn json(pt: &Point) -> String {
 }
 
 fn write_table(
-    path: &PathBuf,
+    path: &std::path::Path,
     table: &PerformanceTable,
     ox: &Propellant,
     fuel: &Propellant,

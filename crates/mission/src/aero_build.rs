@@ -226,7 +226,7 @@ pub(crate) fn aero_table(
             })
             .fold(0.0, f64::max);
         let ref_d = source.and_then(|s| s.reference_diameter_m).unwrap_or(max_d);
-        if !(ref_d > 0.0) {
+        if ref_d.is_nan() || ref_d <= 0.0 {
             return Err(model_err(
                 spec,
                 field,

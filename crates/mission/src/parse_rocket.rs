@@ -76,7 +76,7 @@ pub(crate) fn parse_nose(nose_t: &Table) -> Result<NoseSpec, MissionError> {
         length_m: nose_t.quantity("length", D::Length, POS)?,
         diameter_m: nose_t.quantity("diameter", D::Length, POS)?,
         drag_override: nose_t.opt_quantity("drag_override", D::Dimensionless, NONNEG)?,
-        finish: parse_finish(&nose_t)?,
+        finish: parse_finish(nose_t)?,
     };
     nose_t.finish(&[
         "shape",

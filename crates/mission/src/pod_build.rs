@@ -65,10 +65,8 @@ fn attached_drag(spec: &MissionSpec) -> DragSpec {
     let est = spec.rocket.drag.estimate.as_ref();
     DragSpec {
         estimate: Some(EstimateSpec {
-            finish: est.map_or(crate::spec::FinishSpec::RegularPaint, |e| e.finish.clone()),
-            fin_profile: est.map_or(crate::spec::FinProfileSpec::Square, |e| {
-                e.fin_profile.clone()
-            }),
+            finish: est.map_or(crate::spec::FinishSpec::RegularPaint, |e| e.finish),
+            fin_profile: est.map_or(crate::spec::FinProfileSpec::Square, |e| e.fin_profile),
             launch_guides: Vec::new(),
             nozzle_exit_diameter_m: None,
         }),

@@ -104,7 +104,7 @@ pub(crate) fn sample(s: &Scenario, t: f64, y: &[f64; 13]) -> CaseSample {
 /// every output time (so every output state is a step's end, not an interpolation).
 pub fn run_case(n: u32) -> Result<CaseRun, CheckCaseError> {
     let s = scenario(n).ok_or(CheckCaseError::UnknownCase(n))?;
-    let d = s.clone();
+    let d = s;
     fly_on_grid(s, &[], |_, t, y| derivative(&d, t, y))
 }
 

@@ -318,7 +318,7 @@ impl TwoStage {
 pub fn run_two_stage(reference_dir: &Path) -> Result<CaseRun, CheckCaseError> {
     let model = TwoStage::read(&reference_dir.join("nesc").join("models"))?;
     let s = model.scenario();
-    let d = s.clone();
+    let d = s;
     fly_on_grid(s, &model.events(), |mid, t, y| {
         model.derivative(&d, model.phase(mid), t, y)
     })

@@ -77,7 +77,7 @@ pub(crate) fn read_pod(d: &mut Design, c: Node, top: f64, host_r: f64) {
             q(&name(c))
         ));
     }
-    d.notes.extend(pd.notes.drain(..));
+    d.notes.append(&mut pd.notes);
     d.pods.push(Pod {
         stage: d.current_stage,
         name: name(c),
