@@ -598,3 +598,25 @@ fn a_run_whose_every_flight_fails_says_why() {
     assert!(err.contains("never leaves the pad"), "{err}");
     assert!(out.join("flights.csv").is_file());
 }
+
+/// Each Monte Carlo flight flies its own turbulence field, drawn from its own stream: the windy-day example
+/// has no dispersions, only its Dryden turbulence, so its flights differ by the turbulence alone. Two flights
+/// of one run land at different points; the same flights land at the same points again.
+#[test]
+fn each_flight_flies_its_own_turbulence_field() {
+    let m = common::repo_root().join("examples/windy-day/mission.toml");
+    let study = apogee_montecarlo::Study::load(&m).unwrap();
+    let (a, records) = study.landing_points(11, 3);
+    assert!(records.iter().all(|r| r.status == "ok") && a.len() == 3);
+    let apart = |p: [f64; 2], q: [f64; 2]| (p[0] - q[0]).hypot(p[1] - q[1]);
+    assert!(apart(a[0], a[1]) > 0.5 && apart(a[1], a[2]) > 0.5, "{a:?}");
+    let (b, _) = study.landing_points(11, 3);
+    assert_eq!(a, b);
+    // Another run seed gives other fields.
+    let (c, _) = study.landing_points(12, 1);
+    assert!(apart(a[0], c[0]) > 0.5, "{a:?} {c:?}");
+    assert_ne!(
+        apogee_montecarlo::turbulence_seed(11, 0),
+        apogee_montecarlo::turbulence_seed(11, 1)
+    );
+}

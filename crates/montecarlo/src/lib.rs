@@ -27,7 +27,9 @@ pub mod sweep_run;
 
 pub use dispersion::{DispersionError, DispersionSet};
 pub use landing::{analyse, Circle, Dispersion2d, Ellipse};
-pub use runner::{collect, run, FlightRecord, Results, RunInfo, RunOptions, Study};
+pub use runner::{
+    collect, run, turbulence_seed, FlightRecord, Results, RunInfo, RunOptions, Study,
+};
 pub use stats::{GridStats, RunningStats};
 
 /// Everything that can stop a Monte Carlo run (a failing flight does not: it is recorded).

@@ -146,6 +146,18 @@ pub fn flight_rng(seed: u64, index: u64) -> rand::rngs::ChaCha8Rng {
     rand::rngs::ChaCha8Rng::from_seed(key)
 }
 
+/// The seed of flight `index`'s turbulence field in a run seeded with `seed`: from a stream of its own (the
+/// flight's stream of [`flight_rng`] under a seed of its own, so the dispersions' draws do not move), so that
+/// each flight flies its own frozen Dryden field and the same flight index the same field again, whatever the
+/// thread count or shard. The mission's own `turbulence.seed` is the nominal flight's.
+pub fn turbulence_seed(seed: u64, index: u64) -> u64 {
+    use rand::RngExt;
+    // "turbulen" in ASCII: a constant apart from the dispersions' seed.
+    let mut rng = flight_rng(seed ^ 0x7475_7262_756C_656E, index);
+    // The mission file's seed is a TOML integer (i64) of zero or more.
+    rng.random::<u64>() >> 1
+}
+
 impl Study {
     /// Read a mission with its `[[dispersion]]` and `[[noise]]` entries, build and fly the nominal mission.
     pub fn load(path: &Path) -> Result<Self, McError> {
@@ -323,7 +335,20 @@ impl Study {
 
     fn fly_with(&self, seed: u64, index: u64, with_grid: bool) -> FlightRecord {
         let mut rng = flight_rng(seed, index);
-        let (doc, drawn) = dispersion::draw(&self.doc, &self.set, &mut rng);
+        let (mut doc, drawn) = dispersion::draw(&self.doc, &self.set, &mut rng);
+        // Each flight flies its own turbulence field (a frozen field is one sample of the turbulence).
+        let turbulent = self.nominal.turbulence.is_some();
+        if turbulent {
+            if let Some(t) = doc
+                .get_mut("turbulence")
+                .and_then(toml::Value::as_table_mut)
+            {
+                t.insert(
+                    "seed".into(),
+                    toml::Value::Integer(turbulence_seed(seed, index) as i64),
+                );
+            }
+        }
         let drawn: Vec<f64> = drawn.into_iter().map(|(_, v)| v).collect();
         let failed = |why: String, drawn: Vec<f64>| FlightRecord {
             index,
@@ -336,7 +361,7 @@ impl Study {
             ],
             grid: vec![f64::NAN; self.grid.len() * GRID_VARIABLES.len()],
         };
-        let mut mission = if self.set.dispersions.is_empty() {
+        let mut mission = if self.set.dispersions.is_empty() && !turbulent {
             self.nominal.clone()
         } else {
             match build(&doc, &self.mission_path, &self.mission_sha256, &self.cache) {
