@@ -510,47 +510,12 @@ fn read_children(
                 super::pods::read_pod(d, c, ctop, outer_r);
                 (Vec::new(), Vec::new())
             }
-            "tubefinset" => {
-                let count = num(c, "fincount")
-                    .or_else(|| num(c, "instancecount"))
-                    .map(|n| n.round().max(1.0) as u32)
-                    .unwrap_or(1);
-                // OpenRocket's automatic radius: the tubes touch each other around the body,
-                // r = R sin(pi/N) / (1 - sin(pi/N)) (TubeFinSet.getOuterRadius).
-                let r = if is_auto(c, "radius") || num(c, "radius").is_none() {
-                    let s = (std::f64::consts::PI / count as f64).sin();
-                    if count >= 2 && s < 1.0 {
-                        outer_r * s / (1.0 - s)
-                    } else {
-                        outer_r
-                    }
-                } else {
-                    num(c, "radius").unwrap_or(outer_r)
-                };
-                let t = num(c, "thickness").unwrap_or(0.0).clamp(0.0, r);
-                d.tube_fins.push(TubeFins {
-                    stage: d.current_stage,
-                    name: nm.clone(),
-                    count,
-                    length: clen,
-                    outer_r: r,
-                    thickness: t,
-                    position: ctop,
-                    cd_override: num(c, "overridecd"),
-                });
-                // The tubes' walls, their axes a distance R + r from the rocket's.
-                let one = shapes::tube(rho, r, r - t, clen, ctop);
-                let arm = outer_r + r;
-                (
-                    vec![MassElem {
-                        m: one.m * count as f64,
-                        x: one.x,
-                        ka2: one.ka2 + arm * arm,
-                        kt2: one.kt2 + arm * arm / 2.0,
-                    }],
-                    Vec::new(),
-                )
-            }
+            "tubefinset" => (
+                vec![super::fins::tube_fin_set(
+                    d, c, &nm, ctop, clen, outer_r, rho,
+                )],
+                Vec::new(),
+            ),
             "masscomponent" => (
                 vec![shapes::solid(
                     num(c, "mass").unwrap_or(0.0),

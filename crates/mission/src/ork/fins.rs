@@ -3,8 +3,10 @@
 
 use roxmltree::Node;
 
-use super::design::{Design, Fins};
+use super::design::{Design, Fins, TubeFins};
 use super::emit::q;
+use super::shapes::{self, MassElem};
+use super::xml::is_auto;
 use super::xml::{child, name, num};
 
 pub(crate) fn free_points(c: Node) -> Vec<(f64, f64)> {
@@ -119,6 +121,55 @@ pub(crate) fn fin_set(d: &mut Design, c: Node, tag: &str, ctop: f64) -> Fins {
         f.cant_deg = f.cant_deg.clamp(-15.0, 15.0);
     }
     f
+}
+
+/// A tube fin set (`<tubefinset>`) at `ctop`, `clen` long, on a body of outer radius `outer_r`, of material
+/// density `rho`: its tubes into the design, their walls' mass (their axes R + r from the rocket's) returned.
+pub(crate) fn tube_fin_set(
+    d: &mut Design,
+    c: Node,
+    nm: &str,
+    ctop: f64,
+    clen: f64,
+    outer_r: f64,
+    rho: f64,
+) -> MassElem {
+    let count = num(c, "fincount")
+        .or_else(|| num(c, "instancecount"))
+        .map(|n| n.round().max(1.0) as u32)
+        .unwrap_or(1);
+    // OpenRocket's automatic radius: the tubes touch each other around the body,
+    // r = R sin(pi/N) / (1 - sin(pi/N)) (TubeFinSet.getOuterRadius).
+    let r = if is_auto(c, "radius") || num(c, "radius").is_none() {
+        let s = (std::f64::consts::PI / count as f64).sin();
+        if count >= 2 && s < 1.0 {
+            outer_r * s / (1.0 - s)
+        } else {
+            outer_r
+        }
+    } else {
+        num(c, "radius").unwrap_or(outer_r)
+    };
+    let t = num(c, "thickness").unwrap_or(0.0).clamp(0.0, r);
+    d.tube_fins.push(TubeFins {
+        stage: d.current_stage,
+        name: nm.to_string(),
+        count,
+        length: clen,
+        outer_r: r,
+        thickness: t,
+        position: ctop,
+        cd_override: num(c, "overridecd"),
+    });
+    // The tubes' walls, their axes a distance R + r from the rocket's.
+    let one = shapes::tube(rho, r, r - t, clen, ctop);
+    let arm = outer_r + r;
+    MassElem {
+        m: one.m * count as f64,
+        x: one.x,
+        ka2: one.ka2 + arm * arm,
+        kt2: one.kt2 + arm * arm / 2.0,
+    }
 }
 
 /// Fin sets of equal geometry at the same position (OpenRocket designs often build one set from single fins

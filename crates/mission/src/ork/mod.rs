@@ -6,6 +6,7 @@
 //! are estimated from the same mass elements, and the launch conditions come from the file's simulation. What
 //! is not carried over, or only approximated, is listed in [`OrkImport::notes`].
 
+mod airframe;
 mod checks;
 mod conditions;
 mod design;

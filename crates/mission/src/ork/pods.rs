@@ -6,8 +6,9 @@ use std::fmt::Write as _;
 
 use roxmltree::Node;
 
+use super::airframe::write_nose_shape;
 use super::design::{elements, read_body_parts, read_inner, separation_of, Design, Separation};
-use super::emit::{f, q, slug, write_nose_shape, write_parachutes};
+use super::emit::{f, q, slug, write_parachutes};
 use super::shapes;
 use super::staged::{write_motor, StageMotor};
 use super::xml::{child, name, num};
@@ -190,7 +191,7 @@ pub(crate) fn write_pods(
             let _ = writeln!(
                 s,
                 "\n[{t}.drag]                # one booster alone, estimated from its geometry\nestimate = true\n{}\n",
-                super::emit::drag_options(&pd.parts, &pd.fins)
+                super::airframe::drag_options(&pd.parts, &pd.fins)
             );
         }
         let mut parts = pd.parts.as_slice();
@@ -203,7 +204,7 @@ pub(crate) fn write_pods(
                     s,
                     "diameter = {}{}\n",
                     f(2.0 * r),
-                    super::emit::drag_override_line(nose.cd_override)
+                    super::airframe::drag_override_line(nose.cd_override)
                 );
                 parts = &parts[1..];
             }
@@ -213,9 +214,9 @@ pub(crate) fn write_pods(
             .filter(|p| p.fore_r.unwrap_or(0.0) > 0.0 || p.aft_r.unwrap_or(0.0) > 0.0)
             .cloned()
             .collect();
-        let mixed = super::emit::mixed_finishes(&pd.parts, &pd.fins);
-        super::emit::write_airframe(s, &t, &parts, &pd.fins, 0.0, mixed, notes);
-        super::emit::write_tube_fins(s, &t, &pd.tube_fins, 0.0);
+        let mixed = super::airframe::mixed_finishes(&pd.parts, &pd.fins);
+        super::airframe::write_airframe(s, &t, &parts, &pd.fins, 0.0, mixed, notes);
+        super::airframe::write_tube_fins(s, &t, &pd.tube_fins, 0.0);
         if let Some(m) = motor {
             write_motor(
                 s,

@@ -512,19 +512,19 @@ pub(crate) fn write_stages(
         let _ = writeln!(
             s,
             "\n[stages.drag]                # the spent stage alone, estimated from its geometry\nestimate = true\n{}\n",
-            super::emit::drag_options(&parts, &fins)
+            super::airframe::drag_options(&parts, &fins)
         );
         // Its launch lugs: in its own drag, and in the stack's while it is attached.
-        super::emit::write_launch_lugs(s, "stages.drag", &d.lug_sizes, &[k]);
-        let mixed = super::emit::mixed_finishes(&parts, &fins);
-        super::emit::write_airframe(s, "stages", &parts, &fins, top, mixed, notes);
+        super::airframe::write_launch_lugs(s, "stages.drag", &d.lug_sizes, &[k]);
+        let mixed = super::airframe::mixed_finishes(&parts, &fins);
+        super::airframe::write_airframe(s, "stages", &parts, &fins, top, mixed, notes);
         let tubes: Vec<_> = d
             .tube_fins
             .iter()
             .filter(|t| t.stage == k)
             .cloned()
             .collect();
-        super::emit::write_tube_fins(s, "stages", &tubes, top);
+        super::airframe::write_tube_fins(s, "stages", &tubes, top);
         if let Some(Some(m)) = motors.get(k) {
             write_motor(
                 s,
