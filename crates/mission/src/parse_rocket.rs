@@ -196,12 +196,7 @@ pub(crate) fn parse_parts(t: &Table) -> Result<Parts, MissionError> {
             body_diameter_m: f.opt_quantity("body_diameter", D::Length, POS)?,
             drag_override: f.opt_quantity("drag_override", D::Dimensionless, NONNEG)?,
             finish: parse_finish(&f)?,
-            profile: match f.opt_choice("profile", &["square", "rounded", "airfoil"])? {
-                None => None,
-                Some("rounded") => Some(FinProfileSpec::Rounded),
-                Some("airfoil") => Some(FinProfileSpec::Airfoil),
-                Some(_) => Some(FinProfileSpec::Square),
-            },
+            profile: parse_fin_profile(&f, "profile")?,
         });
         f.finish(&[
             "drag_override",
@@ -285,6 +280,21 @@ pub(crate) fn parse_finish(t: &Table) -> Result<Option<FinishSpec>, MissionError
     )
 }
 
+/// A fin edge profile key `key` of the table `t` (`square`, `rounded`, `airfoil`).
+pub(crate) fn parse_fin_profile(
+    t: &Table,
+    key: &'static str,
+) -> Result<Option<FinProfileSpec>, MissionError> {
+    Ok(
+        match t.opt_choice(key, &["square", "rounded", "airfoil"])? {
+            None => None,
+            Some("rounded") => Some(FinProfileSpec::Rounded),
+            Some("airfoil") => Some(FinProfileSpec::Airfoil),
+            Some(_) => Some(FinProfileSpec::Square),
+        },
+    )
+}
+
 /// Refuses a component's `drag_override` or `finish` on an airframe whose drag is not estimated (`estimated`):
 /// a given drag curve is the whole airframe's, so a component's own value has nothing to replace.
 pub(crate) fn check_drag_overrides(
@@ -345,6 +355,24 @@ pub(crate) fn check_drag_overrides(
     }
 }
 
+/// The drag `key` of a table where a RASAero II export has no place (a spent stage's or a pod's own drag, a
+/// stack's): a coefficient, a Mach,Cd CSV file or an estimate; `why` adds the reason to the error.
+pub(crate) fn parse_drag_curve(
+    t: &Table,
+    key: &'static str,
+    why: &str,
+) -> Result<DragSpec, MissionError> {
+    let (drag, rasaero) = parse_drag(t, key)?;
+    if rasaero.is_some() {
+        return Err(t.error(
+            &format!("{key}.rasaero"),
+            "a RASAero II export",
+            format!("a drag coefficient, a Mach,Cd CSV file or estimate = true{why}"),
+        ));
+    }
+    Ok(drag)
+}
+
 /// The drag table (or coefficient) `key` of the airframe table `t`, with the RASAero II export it names.
 pub(crate) fn parse_drag(
     t: &Table,
@@ -356,18 +384,8 @@ pub(crate) fn parse_drag(
         Some(toml::Value::Table(_)) => {
             let d = t.opt_table(key)?.expect("checked to be a table");
             if d.opt_bool("estimate")? == Some(true) {
-                let finish = match d.opt_choice("finish", &["polished", "smooth_paint", "regular_paint", "unfinished", "rough"])?.unwrap_or("regular_paint") {
-                    "polished" => FinishSpec::Polished,
-                    "smooth_paint" => FinishSpec::SmoothPaint,
-                    "unfinished" => FinishSpec::Unfinished,
-                    "rough" => FinishSpec::Rough,
-                    _ => FinishSpec::RegularPaint,
-                };
-                let fin_profile = match d.opt_choice("fin_profile", &["square", "rounded", "airfoil"])?.unwrap_or("square") {
-                    "rounded" => FinProfileSpec::Rounded,
-                    "airfoil" => FinProfileSpec::Airfoil,
-                    _ => FinProfileSpec::Square,
-                };
+                let finish = parse_finish(&d)?.unwrap_or(FinishSpec::RegularPaint);
+                let fin_profile = parse_fin_profile(&d, "fin_profile")?.unwrap_or(FinProfileSpec::Square);
                 if d.has("power_off") || d.has("power_on") || d.has("rasaero") {
                     return Err(d.error("estimate", "true", "either estimate = true or given drag data (power_off/power_on or rasaero), not both"));
                 }

@@ -4,10 +4,10 @@
 
 use crate::error::MissionError;
 use crate::parse::{parse_motor, parse_parachutes};
-use crate::parse_rocket::{parse_drag, parse_nose, parse_parts, Parts};
+use crate::parse_rocket::{parse_drag_curve, parse_nose, parse_parts, Parts};
 use crate::reader::{Bound, Table};
 use crate::spec::*;
-use crate::stages::{parse_separation, RESERVED_STAGE_NAMES};
+use crate::stages::{parse_body_name, parse_separation};
 use crate::units::Dimension as D;
 
 const POS: Bound = Bound::Positive;
@@ -32,21 +32,7 @@ pub(crate) fn parse_pods(t: &Table, drag_estimated: bool) -> Result<Vec<PodSpec>
 }
 
 fn parse_pod(t: &Table, drag_estimated: bool) -> Result<PodSpec, MissionError> {
-    let name = t.string("name", "a name such as \"boosters\"")?.to_string();
-    let valid = !name.is_empty()
-        && name
-            .chars()
-            .all(|c| c.is_ascii_alphanumeric() || c == '_' || c == '-');
-    if !valid || RESERVED_STAGE_NAMES.contains(&name.as_str()) {
-        return Err(t.error(
-            "name",
-            format!("\"{name}\""),
-            format!(
-                "a name of letters, digits, '_' and '-', other than {}",
-                RESERVED_STAGE_NAMES.join(", ")
-            ),
-        ));
-    }
+    let name = parse_body_name(t, "a name such as \"boosters\"")?;
     let count = t.opt_u32("count", 1, 8)?.ok_or_else(|| {
         t.error(
             "count",
@@ -102,15 +88,11 @@ fn parse_pod(t: &Table, drag_estimated: bool) -> Result<PodSpec, MissionError> {
     let separation = parse_separation(t, SeparationSpec::Never)?;
     let separates = separation != SeparationSpec::Never;
     let drag = if t.has("drag") {
-        let (d, ras) = parse_drag(t, "drag")?;
-        if ras.is_some() {
-            return Err(t.error(
-                "drag.rasaero",
-                "a RASAero II export",
-                "a drag coefficient, a Mach,Cd CSV file or estimate = true (a separated pod flies as a point mass with its own drag)",
-            ));
-        }
-        Some(d)
+        Some(parse_drag_curve(
+            t,
+            "drag",
+            " (a separated pod flies as a point mass with its own drag)",
+        )?)
     } else if separates {
         return Err(t.error(
             "drag",

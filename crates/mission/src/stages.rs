@@ -3,7 +3,7 @@
 
 use crate::error::MissionError;
 use crate::parse::{parse_motor, parse_parachutes};
-use crate::parse_rocket::{parse_drag, parse_parts, Parts};
+use crate::parse_rocket::{parse_drag_curve, parse_parts, Parts};
 use crate::reader::{Bound, Table};
 use crate::spec::*;
 use crate::units::Dimension as D;
@@ -120,21 +120,7 @@ fn check_pods(root: &Table, rocket: &RocketSpec, stages: &[StageSpec]) -> Result
 }
 
 fn parse_stage(t: &Table, rocket: &RocketSpec) -> Result<StageSpec, MissionError> {
-    let name = t.string("name", "a name such as \"booster\"")?.to_string();
-    let valid = !name.is_empty()
-        && name
-            .chars()
-            .all(|c| c.is_ascii_alphanumeric() || c == '_' || c == '-');
-    if !valid || RESERVED_STAGE_NAMES.contains(&name.as_str()) {
-        return Err(t.error(
-            "name",
-            format!("\"{name}\""),
-            format!(
-                "a name of letters, digits, '_' and '-', other than {}",
-                RESERVED_STAGE_NAMES.join(", ")
-            ),
-        ));
-    }
+    let name = parse_body_name(t, "a name such as \"booster\"")?;
     let parts = parse_parts(t)?;
     crate::parse_rocket::check_drag_overrides(t, None, &parts, rocket.drag.estimate.is_some())?;
     let Parts {
@@ -152,24 +138,13 @@ fn parse_stage(t: &Table, rocket: &RocketSpec) -> Result<StageSpec, MissionError
     }
     let motor = parse_motor(&t.table("motor")?)?;
     let separation = parse_separation(t, SeparationSpec::AfterBurnout { delay_s: 0.0 })?;
-    let (drag, rasaero) = parse_drag(t, "drag")?;
-    if rasaero.is_some() {
-        return Err(t.error(
-            "drag.rasaero",
-            "a RASAero II export",
-            "a drag coefficient, a Mach,Cd CSV file or estimate = true (a spent stage flies as a point mass with its own drag)",
-        ));
-    }
+    let drag = parse_drag_curve(
+        t,
+        "drag",
+        " (a spent stage flies as a point mass with its own drag)",
+    )?;
     let stack_drag = if t.has("stack_drag") {
-        let (d, ras) = parse_drag(t, "stack_drag")?;
-        if ras.is_some() {
-            return Err(t.error(
-                "stack_drag.rasaero",
-                "a RASAero II export",
-                "a drag coefficient, a Mach,Cd CSV file or estimate = true",
-            ));
-        }
-        Some(d)
+        Some(parse_drag_curve(t, "stack_drag", "")?)
     } else if rocket.drag.estimate.is_some() {
         None
     } else {
@@ -215,6 +190,27 @@ fn parse_stage(t: &Table, rocket: &RocketSpec) -> Result<StageSpec, MissionError
         "pods",
     ])?;
     Ok(stage)
+}
+
+/// The `name` of a stage or a pod set: letters, digits, '_' and '-', not one of the flight's own event names
+/// (`example` shows one in the error when it is missing).
+pub(crate) fn parse_body_name(t: &Table, example: &str) -> Result<String, MissionError> {
+    let name = t.string("name", example)?.to_string();
+    let valid = !name.is_empty()
+        && name
+            .chars()
+            .all(|c| c.is_ascii_alphanumeric() || c == '_' || c == '-');
+    if !valid || RESERVED_STAGE_NAMES.contains(&name.as_str()) {
+        return Err(t.error(
+            "name",
+            format!("\"{name}\""),
+            format!(
+                "a name of letters, digits, '_' and '-', other than {}",
+                RESERVED_STAGE_NAMES.join(", ")
+            ),
+        ));
+    }
+    Ok(name)
 }
 
 /// `separation` of a stage or a pod set: after its own motor's burnout and a delay, at a flight time, or never
