@@ -37,3 +37,28 @@ pub fn temp_mission(tag: &str, text: &str) -> PathBuf {
 pub fn example_text() -> String {
     std::fs::read_to_string(repo_root().join("examples/first-flight/mission.toml")).unwrap()
 }
+
+/// `apogee mc <mission> -n <n>` into a fresh temporary folder (named by `tag`): the folder and its flights.csv.
+pub fn run_mc(mission: &std::path::Path, n: u32, tag: &str) -> (PathBuf, String) {
+    let dir = std::env::temp_dir().join(format!("apogee-{tag}-{}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&dir);
+    let out = std::process::Command::new(env!("CARGO_BIN_EXE_apogee"))
+        .args([
+            "mc",
+            mission.to_str().unwrap(),
+            "-n",
+            &n.to_string(),
+            "--out",
+            dir.to_str().unwrap(),
+            "-q",
+        ])
+        .output()
+        .unwrap();
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let flights = std::fs::read_to_string(dir.join("flights.csv")).unwrap();
+    (dir, flights)
+}

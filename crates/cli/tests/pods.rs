@@ -235,26 +235,7 @@ fn bad_pod_sets_are_refused_with_the_field() {
 /// own entry in landing.json and its own KML.
 #[test]
 fn monte_carlo_analyses_each_boosters_landing() {
-    let dir = std::env::temp_dir().join(format!("apogee-pods-mc-{}", std::process::id()));
-    let _ = std::fs::remove_dir_all(&dir);
-    let out = std::process::Command::new(env!("CARGO_BIN_EXE_apogee"))
-        .args([
-            "mc",
-            example().to_str().unwrap(),
-            "-n",
-            "16",
-            "--out",
-            dir.to_str().unwrap(),
-            "-q",
-        ])
-        .output()
-        .unwrap();
-    assert!(
-        out.status.success(),
-        "{}",
-        String::from_utf8_lossy(&out.stderr)
-    );
-    let flights = std::fs::read_to_string(dir.join("flights.csv")).unwrap();
+    let (dir, flights) = common::run_mc(&example(), 16, "pods-mc");
     let header: Vec<&str> = flights.lines().next().unwrap().split(',').collect();
     for name in ["booster_1", "booster_2"] {
         let i = header

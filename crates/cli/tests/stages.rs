@@ -384,26 +384,7 @@ fn a_separation_on_the_rail_is_an_error() {
 /// flights.csv, with their own CEPs in landing.json and their own KML.
 #[test]
 fn monte_carlo_analyses_each_bodys_landing() {
-    let dir = std::env::temp_dir().join(format!("apogee-two-stage-mc-{}", std::process::id()));
-    let _ = std::fs::remove_dir_all(&dir);
-    let out = Command::new(env!("CARGO_BIN_EXE_apogee"))
-        .args([
-            "mc",
-            example().to_str().unwrap(),
-            "-n",
-            "24",
-            "--out",
-            dir.to_str().unwrap(),
-            "-q",
-        ])
-        .output()
-        .unwrap();
-    assert!(
-        out.status.success(),
-        "{}",
-        String::from_utf8_lossy(&out.stderr)
-    );
-    let flights = std::fs::read_to_string(dir.join("flights.csv")).unwrap();
+    let (dir, flights) = common::run_mc(&example(), 24, "two-stage-mc");
     let header: Vec<&str> = flights.lines().next().unwrap().split(',').collect();
     let ie = header
         .iter()
