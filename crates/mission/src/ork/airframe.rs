@@ -172,10 +172,16 @@ pub(crate) fn write_airframe(
             ));
             position = 0.0;
         }
+        // Each fin set's own cross-section (the drag table's fin_profile is the largest set's).
+        let profile = match fs.profile.as_str() {
+            "rounded" => "rounded",
+            "airfoil" => "airfoil",
+            _ => "square",
+        };
         let _ = writeln!(s, "[[{table}.fins]]              # {}", q(&fs.name));
         let _ = writeln!(
             s,
-            "count = {}\nroot_chord = {}\ntip_chord = {}\nspan = {}\nsweep_length = {}\ncant = {}\nthickness = {}\nposition = {}{}\n",
+            "count = {}\nroot_chord = {}\ntip_chord = {}\nspan = {}\nsweep_length = {}\ncant = {}\nthickness = {}\nposition = {}{}{}\nprofile = \"{profile}\"\n",
             fs.count,
             f(fs.root),
             f(fs.tip),
@@ -184,21 +190,9 @@ pub(crate) fn write_airframe(
             f(fs.cant_deg),
             f(fs.thickness),
             f(position),
-            drag_override_line(fs.cd_override)
+            drag_override_line(fs.cd_override),
+            finish_line(mixed, &fs.finish)
         );
-        if mixed {
-            s.pop();
-            let _ = writeln!(s, "finish = \"{}\"\n", finish_name(&fs.finish));
-        }
-        // Each fin set's own cross-section (the drag table's fin_profile is the largest set's).
-        let profile = match fs.profile.as_str() {
-            "rounded" => "rounded",
-            "airfoil" => "airfoil",
-            _ => "square",
-        };
-        // Before the blank line that ends the table.
-        s.pop();
-        let _ = writeln!(s, "profile = \"{profile}\"\n");
     }
 }
 
