@@ -101,25 +101,8 @@ mod tests {
     use crate::test_support::simple_rocket;
     use crate::{Airframe, Barrowman, DragTable};
 
-    fn estimated_table_with_diameter(d: f64) -> AeroTable {
-        let airframe = Airframe::new(d, simple_rocket(0.0).components).unwrap();
-        let drag = DragTable::from_mach_cd(
-            vec![(0.0, 0.5), (1.0, 0.8), (2.0, 0.6)],
-            Some(vec![(0.0, 0.4), (1.0, 0.7), (2.0, 0.5)]),
-        )
-        .unwrap();
-        AeroTable::build(
-            &Barrowman::new(&airframe),
-            AxialInput::Drag(&drag, false),
-            NormalInput::Estimated,
-            &default_mach_grid(),
-            &DEFAULT_ALPHA_DEG,
-        )
-        .unwrap()
-    }
-
     fn estimated_table() -> AeroTable {
-        estimated_table_with_diameter(0.1)
+        crate::table::tests::estimated(0.0).2
     }
 
     #[test]
@@ -154,7 +137,16 @@ mod tests {
         let total = q.second_about(1.0 + x) - p.second_about(1.0 + x);
         assert!((total - 2.0 * own).abs() < 1e-9 * own.abs().max(1.0));
         // A table of another reference area is refused.
-        let other = estimated_table_with_diameter(0.2);
+        let airframe = Airframe::new(0.2, simple_rocket(0.0).components).unwrap();
+        let drag = DragTable::from_mach_cd(vec![(0.0, 0.5)], None).unwrap();
+        let other = AeroTable::build(
+            &Barrowman::new(&airframe),
+            AxialInput::Drag(&drag, false),
+            NormalInput::Estimated,
+            &default_mach_grid(),
+            &DEFAULT_ALPHA_DEG,
+        )
+        .unwrap();
         assert!(t.with_attached(&other, 1, 0.0, true).is_err());
     }
 }

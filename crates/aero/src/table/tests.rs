@@ -1,7 +1,7 @@
 use super::*;
 use crate::test_support::simple_rocket;
 
-fn estimated(cant: f64) -> (Barrowman, DragTable, AeroTable) {
+pub(super) fn estimated(cant: f64) -> (Barrowman, DragTable, AeroTable) {
     let b = Barrowman::new(&simple_rocket(cant));
     let drag = DragTable::from_mach_cd(
         vec![(0.0, 0.5), (1.0, 0.8), (2.0, 0.6)],
