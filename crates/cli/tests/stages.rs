@@ -257,16 +257,30 @@ lag = "1.5 s"
         b.event("burnout").unwrap().time_s,
         "burnout",
     );
-    // The stack's mass properties are the composition above.
+    // The stack's mass properties are the composition above: on the pad (the sustainer's motor rides on it,
+    // full and unlit) and through the booster's burn.
     let (_, m) = apogee_mission::load(&staged).unwrap();
+    let (_, m1) = apogee_mission::load(&one).unwrap();
+    for t in [0.0, 0.5, 1.5, 5.0] {
+        let (s, o) = (m.vehicle.mass_state(t), m1.vehicle.mass_state(t));
+        close(s.mass_kg, o.mass_kg, "mass");
+        close(s.cg_m, o.cg_m, "centre of mass");
+        close(s.inertia_axial_kgm2, o.inertia_axial_kgm2, "axial inertia");
+        close(
+            s.inertia_transverse_kgm2,
+            o.inertia_transverse_kgm2,
+            "transverse inertia",
+        );
+    }
     let dry = MassPart {
-        mass_kg: m.vehicle.dry_mass_kg,
-        cg_m: m.vehicle.dry_cg_m,
-        inertia_axial_kgm2: m.vehicle.dry_inertia_axial_kgm2,
-        inertia_transverse_kgm2: m.vehicle.dry_inertia_transverse_kgm2,
+        mass_kg: m1.vehicle.dry_mass_kg,
+        cg_m: m1.vehicle.dry_cg_m,
+        inertia_axial_kgm2: m1.vehicle.dry_inertia_axial_kgm2,
+        inertia_transverse_kgm2: m1.vehicle.dry_inertia_transverse_kgm2,
     };
     close(dry.mass_kg, mass, "mass");
     close(dry.cg_m, cg, "centre of mass");
+    close(dry.inertia_axial_kgm2, axial, "axial inertia");
     close(
         dry.inertia_transverse_kgm2,
         transverse,

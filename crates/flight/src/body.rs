@@ -1,11 +1,14 @@
 //! A body in flight: its models (the mission's vehicle, recovery and environment), the phase it is in with that
 //! phase's state, its recovery sequence and its own recorder.
 
+use std::ops::Deref;
+use std::sync::Arc;
+
 use nalgebra::Vector3;
 
 use crate::deployment::Deployments;
 use crate::dynamics::{Diagnostics, ASCENT_STATES, DESCENT_STATES};
-use crate::mission::{Mission, Stage, Vehicle};
+use crate::mission::{Cue, Mission, Stage, Vehicle};
 use crate::recorder::Recorder;
 use crate::recovery::Parachute;
 
@@ -29,6 +32,23 @@ pub(crate) enum FlightPhase {
     Landed,
 }
 
+/// A body's vehicle: the mission's own, or one the flight made (its motors lit at times the flight decided).
+#[derive(Debug, Clone)]
+pub(crate) enum VehicleRef<'a> {
+    Mission(&'a Vehicle),
+    Flight(Arc<Vehicle>),
+}
+
+impl Deref for VehicleRef<'_> {
+    type Target = Vehicle;
+    fn deref(&self) -> &Vehicle {
+        match self {
+            VehicleRef::Mission(v) => v,
+            VehicleRef::Flight(v) => v,
+        }
+    }
+}
+
 /// A body, the phase it is in, and what it has recorded.
 #[derive(Clone)]
 pub(crate) struct Body<'a> {
@@ -37,7 +57,7 @@ pub(crate) struct Body<'a> {
     /// The body's name: `main` for the top stage (and the stack it starts in), a stage's name for a spent stage.
     pub name: String,
     /// The body's vehicle now (the stack until its stages have gone).
-    pub vehicle: &'a Vehicle,
+    pub vehicle: VehicleRef<'a>,
     /// The body's recovery.
     pub parachutes: &'a [Parachute],
     /// The stages still attached below it, the next to separate first.
@@ -47,9 +67,10 @@ pub(crate) struct Body<'a> {
     pub phase: FlightPhase,
     pub rec: Recorder<'a>,
     pub chutes: Deployments,
-    pub burnout_done: bool,
-    /// Whether the motor's ignition has been recorded.
-    pub ignition_done: bool,
+    /// The motors lit on a cue so far (stage, cue, ignition time), for every vehicle the body becomes.
+    pub lit: Vec<(Option<String>, Cue, f64)>,
+    /// The time the flight gave the next stage's separation cue, once it has come.
+    pub separation_at: Option<f64>,
     pub apogee_reached: bool,
     /// The step size the last segment ended with (the next segment starts from it).
     pub h_next: f64,
@@ -63,42 +84,60 @@ impl<'a> Body<'a> {
         Body {
             m,
             name: "main".to_string(),
-            vehicle: &m.vehicle,
+            vehicle: VehicleRef::Mission(&m.vehicle),
             parachutes: &m.parachutes,
             stages: &m.stages,
             released: Vec::new(),
             phase: FlightPhase::Pad,
             rec: Recorder::new(m),
             chutes: Deployments::new(&m.parachutes),
-            burnout_done: false,
-            ignition_done: false,
+            lit: Vec::new(),
+            separation_at: None,
             apogee_reached: false,
             h_next: 0.0,
             diag: blank_diagnostics(m),
         }
     }
 
-    /// Flight time of the motor's burnout \[s\].
-    pub(crate) fn burn_time(&self) -> f64 {
-        self.vehicle.burnout_s()
+    /// Records each stage's motor ignition and burnout in the vehicle once its time has come; returns whether
+    /// one was recorded now (a parachute or a cue may count from it).
+    pub(crate) fn motor_events_due(&mut self, t: f64, r: &Vector3<f64>, v: &Vector3<f64>) -> bool {
+        let mut any = false;
+        let vehicle = self.vehicle.clone();
+        for (stage, ignition, burnout) in vehicle.motor_groups() {
+            for (what, at) in [("ignition", ignition), ("burnout", burnout)] {
+                if t < at - 1e-12 {
+                    break;
+                }
+                let name = crate::mission::motor_event(stage, what);
+                if self.rec.event_time(&name).is_none() {
+                    // An ignition passed inside a step (never here: segments end there) is recorded at its time.
+                    let at = if what == "ignition" { at.max(t) } else { t };
+                    self.rec.event(&name, at, r, v);
+                    any = true;
+                }
+            }
+        }
+        any
     }
 
-    /// Records burnout once its time has come; returns whether it was recorded now. An air-started motor's
-    /// ignition is recorded here too when its time has come.
-    pub(crate) fn burn_out_if_due(&mut self, t: f64, r: &Vector3<f64>, v: &Vector3<f64>) -> bool {
-        if !self.ignition_done && t >= self.vehicle.ignition_s() - 1e-12 {
-            self.ignition_done = true;
-            let name = self.vehicle.motor_event("ignition");
-            self.rec
-                .event(&name, self.vehicle.ignition_s().max(t), r, v);
-        }
-        if self.burnout_done || t < self.burn_time() - 1e-12 {
-            return false;
-        }
-        self.burnout_done = true;
-        let name = self.vehicle.motor_event("burnout");
-        self.rec.event(&name, t, r, v);
-        true
+    /// Whether every motor lit so far has burnt out by `t` (one waiting for its cue is not counted).
+    pub(crate) fn burnt_out(&self, t: f64) -> bool {
+        self.vehicle
+            .mounts
+            .iter()
+            .filter(|m| m.ignition_s.is_finite())
+            .all(|m| t >= m.burnout_s() - 1e-12)
+    }
+
+    /// The next motor ignition or burnout after `t` still to be recorded (segments end there), or infinity.
+    pub(crate) fn next_motor_event(&self, t: f64) -> f64 {
+        self.vehicle
+            .motor_groups()
+            .into_iter()
+            .flat_map(|(_, ignition, burnout)| [ignition, burnout])
+            .filter(|&at| at > t + 1e-12)
+            .fold(f64::INFINITY, f64::min)
     }
 
     /// The first thrust-curve kink after t (segments end there, so that no step straddles a kink), or the next
@@ -114,9 +153,14 @@ impl<'a> Body<'a> {
             })
     }
 
-    /// Flight time of the next stage separation, if a stage is still attached.
+    /// Flight time of the next stage separation, if a stage is still attached and its time is known (before
+    /// the flight, or since its cue came).
     pub(crate) fn next_separation(&self) -> Option<f64> {
-        self.stages.first().map(|s| s.separation_s)
+        let stage = self.stages.first()?;
+        match stage.separation_cue {
+            None => Some(stage.separation_s),
+            Some(_) => self.separation_at,
+        }
     }
 
     /// Height above the pad of a world position \[m\].

@@ -294,12 +294,6 @@ impl<'a> Descent<'a> {
         }
     }
 
-    /// Flies on with another vehicle (the one left when a stage separates); the open parachutes stay.
-    pub fn set_vehicle(&mut self, vehicle: &'a Vehicle) {
-        self.vehicle = vehicle;
-        self.area = vehicle.aero.reference_area_m2;
-    }
-
     pub fn derivative(
         &self,
         t: f64,

@@ -7,6 +7,7 @@
 
 mod body;
 pub mod checkcase;
+mod cues;
 mod deployment;
 mod driver;
 pub mod dynamics;
@@ -25,7 +26,7 @@ pub mod summary;
 pub mod trajectory;
 
 pub use error::FlightError;
-pub use mission::{Aerodynamics, Mission, Rail, SimOptions, Site, Stage, Vehicle};
+pub use mission::{Aerodynamics, Cue, Mission, Mount, Rail, SimOptions, Site, Stage, Vehicle};
 pub use perturbation::{Perturbation, Series};
 pub use recovery::{Parachute, Trigger};
 pub use simulate::simulate;

@@ -218,12 +218,14 @@ impl Vehicle {
         self.mounts.iter().any(|m| m.burning(t))
     }
 
-    /// Flight time of the last motor's burnout \[s\].
+    /// Flight time of the last burnout of the motors lit so far \[s\] (a mount waiting for its cue has none
+    /// yet).
     #[inline]
     pub fn burnout_s(&self) -> f64 {
         self.mounts
             .iter()
             .map(Mount::burnout_s)
+            .filter(|t| t.is_finite())
             .fold(f64::NEG_INFINITY, f64::max)
     }
 

@@ -83,6 +83,23 @@ pub struct Mount {
     /// Factor on the thrust curve at the same propellant mass and burn time (a specific-impulse error); 1 by
     /// default.
     pub thrust_scale: f64,
+    /// The stage whose motor this is: its events are `<stage>_ignition` and `<stage>_burnout`; `None` for the
+    /// top stage's (`ignition`, `burnout`).
+    pub stage: Option<String>,
+    /// What lights the mount when its time is not known before the flight (an altitude, or an event whose time
+    /// the flight decides). `ignition_s` is infinite until the cue comes.
+    pub cue: Option<Cue>,
+}
+
+/// A cue whose time the flight decides: what lights a motor or separates a stage when that time is not known
+/// before the flight.
+#[derive(Debug, Clone, PartialEq)]
+pub enum Cue {
+    /// `delay_s` after the body climbs through this height above the pad.
+    Climbing { height_agl_m: f64, delay_s: f64 },
+    /// `delay_s` after an event of the body's flight (`apogee`, `<stage>_separation`, `<stage>_burnout`,
+    /// `ignition`, ...).
+    After { event: String, delay_s: f64 },
 }
 
 impl Mount {
@@ -95,6 +112,8 @@ impl Mount {
             radius_m: 0.0,
             ignition_s: 0.0,
             thrust_scale: 1.0,
+            stage: None,
+            cue: None,
         }
     }
 
@@ -122,9 +141,6 @@ pub struct Vehicle {
     pub aero: Aerodynamics,
     /// Derived from the fields above by [`Vehicle::new`] (again by [`Vehicle::ignited_at`]).
     pub inertia_history: crate::mass::InertiaHistory,
-    /// The stage whose motors these are, when it is not the top stage's: its events are then named
-    /// `<stage>_ignition` and `<stage>_burnout` (the top stage's are `ignition` and `burnout`).
-    pub motor_stage: Option<String>,
 }
 
 impl Vehicle {
@@ -171,7 +187,6 @@ impl Vehicle {
             mounts,
             aero,
             inertia_history: crate::mass::InertiaHistory::placeholder(),
-            motor_stage: None,
         };
         v.inertia_history = crate::mass::InertiaHistory::new(&v)?;
         Ok(v)
@@ -216,13 +231,83 @@ impl Vehicle {
         Ok(self)
     }
 
-    /// The name of the motor's event `what` (`ignition`, `burnout`): prefixed with its stage's name unless it
-    /// is the top stage's motor.
+    /// The name of the main mount's event `what` (`ignition`, `burnout`): prefixed with its stage's name unless
+    /// it is the top stage's motor.
     pub fn motor_event(&self, what: &str) -> String {
-        match &self.motor_stage {
-            Some(stage) => format!("{stage}_{what}"),
-            None => what.to_string(),
+        motor_event(self.mounts[0].stage.as_deref(), what)
+    }
+
+    /// The stage of the main mount (`None` for the top stage's motor).
+    pub fn motor_stage(&self) -> Option<&str> {
+        self.mounts[0].stage.as_deref()
+    }
+
+    /// Gives every mount the stage `stage` (whose events its ignition and burnout are).
+    pub fn set_motor_stage(&mut self, stage: Option<&str>) {
+        for m in &mut self.mounts {
+            m.stage = stage.map(str::to_string);
         }
+    }
+
+    /// Each stage's motors in the vehicle, in the order of their first mount: the stage, its first ignition and
+    /// its last burnout (infinite while a mount waits for its cue) \[s\].
+    pub fn motor_groups(&self) -> Vec<(Option<&str>, f64, f64)> {
+        let mut groups: Vec<(Option<&str>, f64, f64)> = Vec::new();
+        for m in &self.mounts {
+            let stage = m.stage.as_deref();
+            match groups.iter_mut().find(|g| g.0 == stage) {
+                Some(g) => {
+                    g.1 = g.1.min(m.ignition_s);
+                    g.2 = g.2.max(m.burnout_s());
+                }
+                None => groups.push((stage, m.ignition_s, m.burnout_s())),
+            }
+        }
+        groups
+    }
+
+    /// Flight time of the last burnout of the stage's motors \[s\] (`None`: the top stage's).
+    pub fn stage_burnout_s(&self, stage: Option<&str>) -> f64 {
+        self.mounts
+            .iter()
+            .filter(|m| m.stage.as_deref() == stage)
+            .map(Mount::burnout_s)
+            .fold(f64::NEG_INFINITY, f64::max)
+    }
+
+    /// The vehicle with the mounts waiting for a cue lit at the times the flight gave them (`lit`: stage, cue,
+    /// ignition time), its inertia history tabulated again; `None` when no mount of it was waiting for one of
+    /// them.
+    pub fn with_ignitions(
+        &self,
+        lit: &[(Option<String>, Cue, f64)],
+    ) -> Result<Option<Vehicle>, crate::error::FlightError> {
+        let mut v = None::<Vehicle>;
+        for (k, m) in self.mounts.iter().enumerate() {
+            let Some(cue) = &m.cue else { continue };
+            if m.ignition_s.is_finite() {
+                continue;
+            }
+            if let Some((_, _, t)) = lit.iter().find(|(s, c, _)| *s == m.stage && c == cue) {
+                v.get_or_insert_with(|| self.clone()).mounts[k].ignition_s = *t;
+            }
+        }
+        match v {
+            Some(mut v) => {
+                v.inertia_history = crate::mass::InertiaHistory::new(&v)?;
+                Ok(Some(v))
+            }
+            None => Ok(None),
+        }
+    }
+}
+
+/// The name of the event `what` (`ignition`, `burnout`) of a stage's motors: `<stage>_<what>`, or `<what>` for
+/// the top stage's.
+pub fn motor_event(stage: Option<&str>, what: &str) -> String {
+    match stage {
+        Some(stage) => format!("{stage}_{what}"),
+        None => what.to_string(),
     }
 }
 
@@ -231,8 +316,12 @@ impl Vehicle {
 #[derive(Debug, Clone)]
 pub struct Stage {
     pub name: String,
-    /// Flight time of the separation \[s\] (the stage's burnout plus its delay, or a time).
+    /// Flight time of the separation \[s\] (the stage's burnout plus its delay, or a time), when it is known
+    /// before the flight; infinite when the flight decides it (`separation_cue`).
     pub separation_s: f64,
+    /// What separates the stage when its time is not known before the flight (an altitude climbed through,
+    /// apogee, the ignition of the motor above it).
+    pub separation_cue: Option<Cue>,
     /// The vehicle above the stage, flying on after the separation (positions from the same nose tip).
     pub upper: Vehicle,
     /// The spent stage alone, its positions from its own forward end.

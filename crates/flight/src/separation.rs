@@ -14,9 +14,12 @@
 
 use nalgebra::Vector3;
 
-use crate::body::{Body, FlightPhase};
+use std::sync::Arc;
+
+use crate::body::{Body, FlightPhase, VehicleRef};
 use crate::deployment::Deployments;
 use crate::dynamics::rotation;
+use crate::error::FlightError;
 use crate::mission::Stage;
 use crate::recorder::Recorder;
 
@@ -77,20 +80,25 @@ impl<'a> Body<'a> {
     }
 
     /// Separates the next stage at `t`: the body flies on as the vehicle above it, from the returned position
-    /// and velocity; the spent stage is added to the bodies this one released.
+    /// and velocity; the spent stage is added to the bodies this one released. The motors lit on cues so far
+    /// keep their times in both.
     pub(crate) fn separate(
         &mut self,
         t: f64,
         r: Vector3<f64>,
         v: Vector3<f64>,
         attitude: Option<([f64; 4], [f64; 3])>,
-    ) -> (Vector3<f64>, Vector3<f64>) {
+    ) -> Result<(Vector3<f64>, Vector3<f64>), FlightError> {
         let stages: &'a [Stage] = self.stages;
         let stage = &stages[0];
-        let parts = split(self.vehicle, stage, t, r, v, attitude);
+        let parts = split(&self.vehicle, stage, t, r, v, attitude);
         let (ru, vu) = parts.upper;
         self.rec
             .event(&format!("{}_separation", stage.name), t, &ru, &vu);
+        let spent_vehicle = match stage.spent.with_ignitions(&self.lit)? {
+            Some(v) => VehicleRef::Flight(Arc::new(v)),
+            None => VehicleRef::Mission(&stage.spent),
+        };
         // The stage's motor events so far are its own history too (its recovery may count from its burnout).
         let own = [
             stage.spent.motor_event("ignition"),
@@ -100,7 +108,7 @@ impl<'a> Body<'a> {
             let mut spent = Body {
                 m: self.m,
                 name,
-                vehicle: &stage.spent,
+                vehicle: spent_vehicle.clone(),
                 parachutes: &stage.spent_parachutes,
                 stages: &[],
                 released: Vec::new(),
@@ -110,8 +118,8 @@ impl<'a> Body<'a> {
                 },
                 rec: Recorder::new(self.m),
                 chutes: Deployments::new(&stage.spent_parachutes),
-                burnout_done: t >= stage.spent.burnout_s() - 1e-12,
-                ignition_done: true,
+                lit: self.lit.clone(),
+                separation_at: None,
                 apogee_reached: self.apogee_reached,
                 h_next: 0.0,
                 diag: self.diag,
@@ -126,12 +134,13 @@ impl<'a> Body<'a> {
             spent.rec.event("separation", t, &rs, &vs);
             self.released.push(spent);
         }
-        self.vehicle = &stage.upper;
+        self.vehicle = VehicleRef::Mission(&stage.upper);
+        self.apply_ignitions()?;
         self.stages = &stages[1..];
-        self.burnout_done = t >= self.vehicle.burnout_s() - 1e-12;
-        // The motor above lights at its own time (recorded when it comes, see `burn_out_if_due`); a core that
-        // was burning when its boosters left has had its ignition.
-        self.ignition_done = self.burnout_done || self.vehicle.ignition_s() < t - 1e-9;
-        (ru, vu)
+        self.separation_at = None;
+        // The motor above lights at its own time (recorded when it comes, see `motor_events_due`); a cue counting
+        // from this separation is scheduled now.
+        self.resolve_cues(t)?;
+        Ok((ru, vu))
     }
 }

@@ -33,7 +33,7 @@ pub fn simulate(m: &Mission) -> Result<Flight, FlightError> {
 pub(crate) fn flight_of(body: Body) -> Result<Flight, FlightError> {
     let mut rec = body.rec;
     rec.events.sort_by(|a, b| a.time_s.total_cmp(&b.time_s));
-    let summary = Summary::build(body.m, body.vehicle, &rec.events, &rec.max)?;
+    let summary = Summary::build(body.m, &body.vehicle, &rec.events, &rec.max)?;
     Ok(Flight {
         events: rec.events,
         trajectory: rec.samples,
@@ -47,7 +47,7 @@ pub(crate) fn flight_of(body: Body) -> Result<Flight, FlightError> {
 fn spent_flight_of(body: Body) -> Result<(BodyFlight, SolverStats), FlightError> {
     let mut rec = body.rec;
     rec.events.sort_by(|a, b| a.time_s.total_cmp(&b.time_s));
-    let summary = BodySummary::build(&body.name, body.vehicle, &rec.events)?;
+    let summary = BodySummary::build(&body.name, &body.vehicle, &rec.events)?;
     Ok((
         BodyFlight {
             name: body.name,

@@ -10,8 +10,8 @@ use apogee_propulsion::{read_engine_file, DryMass, GrainModel, MotorCurve};
 use std::sync::Arc;
 
 /// The mount of a motor spec: its `count` motors (a cluster on a ring of `cluster_radius`), its nozzle exit
-/// `offset_m` aft of the position given (a stage's forward end), lit on the pad (a stage above another is lit
-/// later by `Vehicle::ignited_at`).
+/// `offset_m` aft of the position given (a stage's forward end), its times from its stage's ignition (given
+/// them by `staging`).
 pub(crate) fn mount(m: &MotorSpec, motor: MotorCurve, offset_m: f64) -> Mount {
     Mount {
         motor,
@@ -20,6 +20,8 @@ pub(crate) fn mount(m: &MotorSpec, motor: MotorCurve, offset_m: f64) -> Mount {
         radius_m: m.cluster_radius_m,
         ignition_s: m.delay_in_stage_s,
         thrust_scale: m.thrust_scale,
+        stage: None,
+        cue: None,
     }
 }
 
@@ -127,8 +129,8 @@ fn solid_motor(
         let mut key = m.clone();
         // Applied by the vehicle, not part of the curve.
         key.thrust_scale = 1.0;
+        key.ignition = IgnitionSpec::Default;
         key.ignition_after = None;
-        key.ignition_delay_s = 0.0;
         key.count = 1;
         key.cluster_radius_m = 0.0;
         key.mounts = Vec::new();

@@ -524,7 +524,7 @@ fn parse_hybrid_motor(t: &Table) -> Result<MotorSpec, MissionError> {
         None => unreachable!("called only when motor.hybrid is present"),
     };
     let dry = engine.engine.dry.clone();
-    let (ignition_after, ignition_delay_s) = parse_ignition(t)?;
+    let (ignition, ignition_after) = parse_ignition(t)?;
     let (count, cluster_radius_m) = parse_cluster(t)?;
     let m = MotorSpec {
         file: std::path::PathBuf::from(&source),
@@ -542,8 +542,8 @@ fn parse_hybrid_motor(t: &Table) -> Result<MotorSpec, MissionError> {
         },
         thrust_scale: t.quantity_or("thrust_scale", D::Dimensionless, POS, 1.0)?,
         hybrid: Some(HybridSpec { source, engine }),
+        ignition,
         ignition_after,
-        ignition_delay_s,
         count,
         cluster_radius_m,
         mounts: Vec::new(),
@@ -579,16 +579,36 @@ fn parse_cluster(t: &Table) -> Result<(u32, f64), MissionError> {
 }
 
 /// `ignition = { after = "<event>", delay = <time> }`, the air-start of a motor above a stage.
-fn parse_ignition(t: &Table) -> Result<(Option<String>, f64), MissionError> {
-    const ACCEPTED: &str = "{ after = \"<stage>_separation\", delay = <time> }: the separation of the stage below, and the delay from it to this motor's ignition";
+fn parse_ignition(t: &Table) -> Result<(IgnitionSpec, Option<String>), MissionError> {
+    const ACCEPTED: &str = "{ after = \"<stage>_separation\" or \"<stage>_burnout\", delay = <time> } (the stage below's separation or burnout, and the delay from it), { time = <flight time> } or { altitude = <height above the pad> }";
     match t.raw("ignition") {
-        None => Ok((None, 0.0)),
+        None => Ok((IgnitionSpec::Default, None)),
         Some(toml::Value::Table(_)) => {
             let it = t.opt_table("ignition")?.expect("checked to be a table");
-            let after = it.string("after", ACCEPTED)?.to_string();
-            let delay = it.quantity_or("delay", D::Time, NONNEG, 0.0)?;
-            it.finish(&["after", "delay"])?;
-            Ok((Some(after), delay))
+            let out = if it.has("time") {
+                let time_s = it.quantity("time", D::Time, POS)?;
+                (IgnitionSpec::Time { time_s }, None)
+            } else if it.has("altitude") {
+                let height_m = it.quantity("altitude", D::Length, POS)?;
+                (IgnitionSpec::Altitude { height_m }, None)
+            } else {
+                let after = it.string("after", ACCEPTED)?.to_string();
+                let delay_s = it.quantity_or("delay", D::Time, NONNEG, 0.0)?;
+                // Which stage's event it is is checked with the stages.
+                let spec = if after.ends_with("_burnout") {
+                    IgnitionSpec::AfterBurnout { delay_s }
+                } else {
+                    IgnitionSpec::AfterSeparation { delay_s }
+                };
+                (spec, Some(after))
+            };
+            let keys: &[&str] = match out.0 {
+                IgnitionSpec::Time { .. } => &["time"],
+                IgnitionSpec::Altitude { .. } => &["altitude"],
+                _ => &["after", "delay"],
+            };
+            it.finish(keys)?;
+            Ok(out)
         }
         Some(other) => Err(t.error("ignition", other, ACCEPTED)),
     }
@@ -704,7 +724,7 @@ fn parse_mount(t: &Table) -> Result<MotorSpec, MissionError> {
             spec
         }
     };
-    let (ignition_after, ignition_delay_s) = parse_ignition(t)?;
+    let (ignition, ignition_after) = parse_ignition(t)?;
     let (count, cluster_radius_m) = parse_cluster(t)?;
     let m = MotorSpec {
         file,
@@ -718,8 +738,8 @@ fn parse_mount(t: &Table) -> Result<MotorSpec, MissionError> {
         grain,
         thrust_scale: t.quantity_or("thrust_scale", D::Dimensionless, POS, 1.0)?,
         hybrid: None,
+        ignition,
         ignition_after,
-        ignition_delay_s,
         count,
         cluster_radius_m,
         mounts: Vec::new(),

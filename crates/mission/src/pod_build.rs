@@ -178,15 +178,18 @@ pub(crate) fn carrying(
     }];
     parts.extend(sets.iter().map(|s| s.structure));
     let dry = MassPart::combine(&parts);
-    let lit = base.ignition_s();
+    // The pods' motors light with the airframe's main motor: at its time, or on its cue.
+    let main = &base.mounts[0];
     let mut mounts = base.mounts.clone();
     mounts.extend(sets.iter().filter_map(|s| s.mount.clone()).map(|mut m| {
-        m.ignition_s += lit;
+        m.ignition_s += main.ignition_s;
+        m.stage = main.stage.clone();
+        m.cue = main.cue.clone();
         m
     }));
     let mut aero = Aerodynamics::from_shared(with_pods(spec, base.aero.table.clone(), sets)?);
     aero.drag_scale = base.aero.drag_scale;
-    let mut v = Vehicle::with_mounts(
+    let v = Vehicle::with_mounts(
         dry.mass_kg,
         dry.cg_m,
         dry.inertia_axial_kgm2,
@@ -195,7 +198,6 @@ pub(crate) fn carrying(
         aero,
     )
     .map_err(|e| model_err(spec, &sets[0].field, e))?;
-    v.motor_stage = base.motor_stage.clone();
     Ok(v)
 }
 
@@ -249,7 +251,7 @@ pub(crate) fn pod_alone(
     .map_err(err)?
     .ignited_at(ignition_s)
     .map_err(err)?;
-    alone.motor_stage = Some(p.name.clone());
+    alone.set_motor_stage(Some(&p.name));
     let parachutes = build_parachutes(
         spec,
         &p.parachutes,

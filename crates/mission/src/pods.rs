@@ -68,7 +68,7 @@ fn parse_pod(t: &Table, drag_estimated: bool) -> Result<PodSpec, MissionError> {
         None => None,
         Some(mt) => {
             let m = parse_motor(&mt)?;
-            if m.ignition_after.is_some() {
+            if m.ignition != IgnitionSpec::Default {
                 return Err(mt.error(
                     "ignition",
                     "given",
@@ -85,7 +85,7 @@ fn parse_pod(t: &Table, drag_estimated: bool) -> Result<PodSpec, MissionError> {
             Some(m)
         }
     };
-    let separation = parse_separation(t, SeparationSpec::Never)?;
+    let separation = parse_separation(t, SeparationSpec::Never, false)?;
     let separates = separation != SeparationSpec::Never;
     let drag = if t.has("drag") {
         Some(parse_drag_curve(

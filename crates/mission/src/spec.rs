@@ -29,8 +29,30 @@ pub enum SeparationSpec {
     AfterBurnout { delay_s: f64 },
     /// At a flight time (from ignition on the pad).
     Time { time_s: f64 },
+    /// When the stack climbs through a height above the pad.
+    Altitude { height_m: f64 },
+    /// A delay after the stack's apogee.
+    AfterApogee { delay_s: f64 },
+    /// A delay after the ignition of the motor above it (hot staging: that motor lights on the stack).
+    AfterUpperIgnition { delay_s: f64 },
     /// Never: the stack flies as one body.
     Never,
+}
+
+/// When a motor above a stage lights (the bottom stage's motor lights on the pad).
+#[derive(Debug, Clone, Serialize, PartialEq)]
+pub enum IgnitionSpec {
+    /// On the pad for the bottom stage's motor; at the separation of the stage below for a motor above one.
+    Default,
+    /// A delay after the separation of the stage below (`<stage>_separation`).
+    AfterSeparation { delay_s: f64 },
+    /// A delay after the burnout of the stage below (`<stage>_burnout`); before that stage's separation, the
+    /// motor burns on the stack (hot staging).
+    AfterBurnout { delay_s: f64 },
+    /// At a flight time.
+    Time { time_s: f64 },
+    /// When the vehicle carrying it climbs through a height above the pad.
+    Altitude { height_m: f64 },
 }
 
 /// A stage below the top one: its structure (positions from its forward end), motor, separation, drag alone,
@@ -402,11 +424,11 @@ pub struct MotorSpec {
     pub thrust_scale: f64,
     /// A hybrid engine simulated before the flight (`motor.hybrid`), in place of a thrust curve.
     pub hybrid: Option<HybridSpec>,
-    /// `ignition = { after = "<stage>_separation", delay = <time> }`: the event named (the separation of the
-    /// stage below; checked with the stages) and the delay from it to this motor's ignition. A motor with no
-    /// stage below it lights on the pad.
+    /// `ignition`: when a motor above a stage lights (checked with the stages); a motor with no stage below it
+    /// lights on the pad.
+    pub ignition: IgnitionSpec,
+    /// The event `ignition.after` names, as written (for errors).
     pub ignition_after: Option<String>,
-    pub ignition_delay_s: f64,
     /// Identical motors in the mount (`count`, default 1), evenly spaced on a ring of radius
     /// `cluster_radius` (default 0) when more than one.
     pub count: u32,

@@ -42,12 +42,13 @@ pub(crate) fn parse_stages(
         }
         stages.push(stage);
     }
-    // Each motor above a stage lights after that stage's separation; the bottom motor lights on the pad.
+    // Each motor above a stage lights on an event of that stage (its separation by default); the bottom motor
+    // lights on the pad.
     let motor_field = |i: usize| -> String {
         if i == 0 {
-            "motor.ignition.after".to_string()
+            "motor.ignition".to_string()
         } else {
-            format!("stages[{}].motor.ignition.after", i - 1)
+            format!("stages[{}].motor.ignition", i - 1)
         }
     };
     let motors: Vec<&MotorSpec> = std::iter::once(top_motor)
@@ -55,25 +56,66 @@ pub(crate) fn parse_stages(
         .collect();
     for (i, motor) in motors.iter().enumerate() {
         let below = stages.get(i);
-        match (&motor.ignition_after, below) {
-            (Some(after), None) => {
+        let written = motor
+            .ignition_after
+            .as_ref()
+            .map_or_else(|| "given".to_string(), |a| format!("\"{a}\""));
+        match (&motor.ignition, below) {
+            (IgnitionSpec::Default, _) => {}
+            (_, None) => {
+                let at = if motor.ignition_after.is_some() {
+                    format!("{}.after", motor_field(i))
+                } else {
+                    motor_field(i)
+                };
                 return Err(root.error(
-                    &motor_field(i),
-                    format!("\"{after}\""),
-                    "no ignition event: the bottom stage's motor lights on the pad (only a motor above a stage is air-started, after that stage's separation)",
-                ))
+                    &at,
+                    written,
+                    "no ignition: the bottom stage's motor lights on the pad (only a motor above a stage is air-started)",
+                ));
             }
-            (Some(after), Some(stage)) if *after != format!("{}_separation", stage.name) => {
-                return Err(root.error(
-                    &motor_field(i),
-                    format!("\"{after}\""),
-                    format!(
-                        "\"{}_separation\": a motor above a stage lights after that stage's separation",
-                        stage.name
-                    ),
-                ))
+            (
+                IgnitionSpec::AfterSeparation { .. } | IgnitionSpec::AfterBurnout { .. },
+                Some(stage),
+            ) => {
+                let accepted = [
+                    format!("{}_separation", stage.name),
+                    format!("{}_burnout", stage.name),
+                ];
+                if !motor
+                    .ignition_after
+                    .as_ref()
+                    .is_some_and(|a| accepted.contains(a))
+                {
+                    return Err(root.error(
+                        &format!("{}.after", motor_field(i)),
+                        written,
+                        format!(
+                            "\"{}\" or \"{}\": a motor above a stage lights after that stage's separation or burnout",
+                            accepted[0], accepted[1]
+                        ),
+                    ));
+                }
             }
             _ => {}
+        }
+        // Hot staging: a separation at the ignition of the motor above needs that ignition not to wait for it.
+        if let Some(stage) = below {
+            let waits = matches!(
+                motor.ignition,
+                IgnitionSpec::Default | IgnitionSpec::AfterSeparation { .. }
+            );
+            if waits && matches!(stage.separation, SeparationSpec::AfterUpperIgnition { .. }) {
+                return Err(root.error(
+                    &format!("stages[{i}].separation.after"),
+                    "\"upper_ignition\"",
+                    format!(
+                        "an event that does not wait for this separation: the motor above ({}) lights after it; give that motor an ignition of its own ({{ after = \"{}_burnout\", delay = <time> }}, {{ time = ... }} or {{ altitude = ... }}), or separate after \"burnout\", \"apogee\", a time or an altitude",
+                        motor_field(i),
+                        stage.name
+                    ),
+                ));
+            }
         }
     }
     check_pods(root, rocket, &stages)?;
@@ -137,7 +179,7 @@ fn parse_stage(t: &Table, rocket: &RocketSpec) -> Result<StageSpec, MissionError
         ));
     }
     let motor = parse_motor(&t.table("motor")?)?;
-    let separation = parse_separation(t, SeparationSpec::AfterBurnout { delay_s: 0.0 })?;
+    let separation = parse_separation(t, SeparationSpec::AfterBurnout { delay_s: 0.0 }, true)?;
     let drag = parse_drag_curve(
         t,
         "drag",
@@ -214,41 +256,48 @@ pub(crate) fn parse_body_name(t: &Table, example: &str) -> Result<String, Missio
 }
 
 /// `separation` of a stage or a pod set: after its own motor's burnout and a delay, at a flight time, or never
-/// (`default` when left out).
+/// (`default` when left out); a stage's also at an altitude, after apogee or after the ignition of the motor
+/// above it (`stage`).
 pub(crate) fn parse_separation(
     t: &Table,
     default: SeparationSpec,
+    stage: bool,
 ) -> Result<SeparationSpec, MissionError> {
+    let accepted = if stage { SEPARATION_STAGE } else { SEPARATION };
     let separation = match t.raw("separation") {
         None => default,
         Some(toml::Value::String(s)) if s == "never" => SeparationSpec::Never,
         Some(toml::Value::Table(_)) => {
             let st = t.opt_table("separation")?.expect("checked to be a table");
-            let spec = if st.has("time") {
-                SeparationSpec::Time {
-                    time_s: st.quantity("time", D::Time, POS)?,
-                }
+            let (spec, keys): (_, &[&str]) = if st.has("time") {
+                let time_s = st.quantity("time", D::Time, POS)?;
+                (SeparationSpec::Time { time_s }, &["time"])
+            } else if stage && st.has("altitude") {
+                let height_m = st.quantity("altitude", D::Length, POS)?;
+                (SeparationSpec::Altitude { height_m }, &["altitude"])
             } else {
-                match st.opt_string("after")? {
-                    Some("burnout") => SeparationSpec::AfterBurnout {
-                        delay_s: st.quantity_or("delay", D::Time, NONNEG, 0.0)?,
-                    },
-                    Some(other) => {
-                        return Err(st.error(
-                            "after",
-                            format!("\"{other}\""),
-                            "\"burnout\" (the burnout of its own motor), with delay = <time>",
-                        ))
+                let after = st.opt_string("after")?;
+                let delay = || st.quantity_or("delay", D::Time, NONNEG, 0.0);
+                let spec = match after {
+                    Some("burnout") => SeparationSpec::AfterBurnout { delay_s: delay()? },
+                    Some("apogee") if stage => SeparationSpec::AfterApogee { delay_s: delay()? },
+                    Some("upper_ignition") if stage => {
+                        SeparationSpec::AfterUpperIgnition { delay_s: delay()? }
                     }
-                    None => return Err(st.error("after", "(missing)", SEPARATION)),
-                }
+                    Some(other) => {
+                        return Err(st.error("after", format!("\"{other}\""), accepted));
+                    }
+                    None => return Err(st.error("after", "(missing)", accepted)),
+                };
+                (spec, &["after", "delay"])
             };
-            st.finish(&["after", "delay", "time"])?;
+            st.finish(keys)?;
             spec
         }
-        Some(other) => return Err(t.error("separation", other, SEPARATION)),
+        Some(other) => return Err(t.error("separation", other, accepted)),
     };
     Ok(separation)
 }
 
-const SEPARATION: &str = "{ after = \"burnout\", delay = <time> } (the default, with no delay), { time = <flight time> }, or \"never\"";
+const SEPARATION: &str = "{ after = \"burnout\", delay = <time> } (the burnout of its own motor; the default, with no delay), { time = <flight time> }, or \"never\"";
+const SEPARATION_STAGE: &str = "{ after = \"burnout\", delay = <time> } (the burnout of its own motor; the default, with no delay), { after = \"apogee\", delay = <time> }, { after = \"upper_ignition\", delay = <time> } (the ignition of the motor above: hot staging), { altitude = <height above the pad> } (climbing through it), { time = <flight time> }, or \"never\"";

@@ -12,9 +12,9 @@ use crate::build::{build_parachutes, model_err, BuildCache};
 use crate::error::MissionError;
 use crate::motor_build::mounts;
 use crate::pod_build::{carrying, pod_alone, pod_sets, with_pods, PodSet};
-use crate::spec::{MissionSpec, SeparationSpec, StageSpec};
+use crate::spec::{IgnitionSpec, MissionSpec, SeparationSpec, StageSpec};
 use apogee_flight::mass::MassPart;
-use apogee_flight::{Aerodynamics, Stage, Vehicle};
+use apogee_flight::{Aerodynamics, Cue, Mount, Stage, Vehicle};
 
 /// The stack on the pad, and the stages in the order they separate (the bottom stage first), from the top
 /// stage's vehicle.
@@ -27,12 +27,33 @@ pub(crate) fn build_stages(
     let rocket_parts = rocket_parts(spec);
     let (offsets, _) = stack_layout(spec);
 
+    // Each stage's motors (positions from its forward end) at the times, or on the cues, of its ignition.
+    let mut own_mounts = Vec::with_capacity(spec.stages.len());
+    for (i, st) in spec.stages.iter().enumerate() {
+        let mut m = mounts(spec, &st.motor, &format!("stages[{i}].motor"), 0.0, cache)?;
+        for mount in &mut m {
+            mount.stage = Some(st.name.clone());
+        }
+        own_mounts.push(m);
+    }
+    let top_mounts = top.mounts.clone();
+    let times = Timing::of(spec, &own_mounts)?;
+    let top = Vehicle::with_mounts(
+        top.dry_mass_kg,
+        top.dry_cg_m,
+        top.dry_inertia_axial_kgm2,
+        top.dry_inertia_transverse_kgm2,
+        times.lit(0, top_mounts),
+        top.aero.clone(),
+    )
+    .map_err(|e| model_err(spec, "motor", e))?;
+
     // configs[k]: the vehicle with the first k stages below the rocket attached; configs[0] is the rocket.
     let mut configs = vec![top];
     let mut spent = Vec::with_capacity(spec.stages.len());
     for (i, st) in spec.stages.iter().enumerate() {
         let field = format!("stages[{i}]");
-        let motor_mounts = mounts(spec, &st.motor, &format!("{field}.motor"), 0.0, cache)?;
+        let motor_mounts = times.lit(i + 1, own_mounts[i].clone());
         let structure = MassPart {
             mass_kg: st.mass_kg,
             cg_m: st.center_of_mass_m,
@@ -107,10 +128,12 @@ pub(crate) fn build_stages(
             cache,
         )?;
         let own: Vec<_> = own.iter().filter(|p| !p.separates()).collect();
-        let dry = MassPart::combine(&[configs[i].unlit_part(), structure.shifted(offsets[i])]);
+        // The stack carries the motors above as mounts of their own (lit at their times: before this stage
+        // separates, when they are hot-staged), after this stage's.
+        let dry = MassPart::combine(&[configs[i].dry_part(), structure.shifted(offsets[i])]);
         let mut aero = Aerodynamics::from_shared(table);
         aero.drag_scale = r.drag_scale;
-        let mut stack = Vehicle::with_mounts(
+        let stack = Vehicle::with_mounts(
             dry.mass_kg,
             dry.cg_m,
             dry.inertia_axial_kgm2,
@@ -122,11 +145,11 @@ pub(crate) fn build_stages(
                     m.position_m += offsets[i];
                     m
                 })
+                .chain(configs[i].mounts.iter().cloned())
                 .collect(),
             aero,
         )
         .map_err(vehicle_err)?;
-        stack.motor_stage = Some(st.name.clone());
         let stack = carrying(spec, &stack, &own)?;
 
         // The stage alone, in its own frame.
@@ -141,7 +164,7 @@ pub(crate) fn build_stages(
             "drag",
             cache,
         )?;
-        let mut alone = Vehicle::with_mounts(
+        let alone = Vehicle::with_mounts(
             structure.mass_kg,
             structure.cg_m,
             structure.inertia_axial_kgm2,
@@ -150,7 +173,6 @@ pub(crate) fn build_stages(
             Aerodynamics::from_shared(table),
         )
         .map_err(vehicle_err)?;
-        alone.motor_stage = Some(st.name.clone());
         let own_alone = pod_sets(
             spec,
             &st.pods,
@@ -173,59 +195,179 @@ pub(crate) fn build_stages(
         spent.push((alone, parachutes));
     }
 
-    // Ignition and separation times, from the bottom stage (lit on the pad) up.
+    // The stages in the order they separate, from the bottom one up.
     let n = spec.stages.len();
     let mut stages = Vec::with_capacity(n);
-    let mut previous_separation = 0.0;
     for k in (1..=n).rev() {
         let st = &spec.stages[k - 1];
-        let field = format!("stages[{}].separation", k - 1);
-        let ignition = configs[k].ignition_s();
-        let separation_s = match st.separation {
-            SeparationSpec::AfterBurnout { delay_s } => configs[k].burnout_s() + delay_s,
-            SeparationSpec::Time { time_s } => time_s,
-            SeparationSpec::Never => f64::INFINITY,
-        };
-        if separation_s <= previous_separation && previous_separation.is_finite() {
-            return Err(model_err(
-                spec,
-                &format!("{field}.time"),
-                format!(
-                    "the stage would separate at {separation_s} s, not after the stage below it ({previous_separation} s); a stage separates after its ignition and after the stage below it"
-                ),
-            ));
-        }
-        let above_motor = if k == 1 {
-            &spec.motor
-        } else {
-            &spec.stages[k - 2].motor
-        };
-        let upper_ignition = separation_s + above_motor.ignition_delay_s;
-        let field_of = |i: usize| match i {
-            0 => "motor".to_string(),
-            i => format!("stages[{}].motor", i - 1),
-        };
-        let upper = configs[k - 1].clone();
-        configs[k - 1] = upper
-            .ignited_at(upper_ignition)
-            .map_err(|e| model_err(spec, &field_of(k - 1), e))?;
         let (alone, parachutes) = spent[k - 1].clone();
+        let (separation_s, separation_cue) = match &times.separation[k - 1] {
+            When::At(t) => (*t, None),
+            When::Cue(c) => (f64::INFINITY, Some(c.clone())),
+        };
         stages.push(Stage {
             name: st.name.clone(),
             separation_s,
+            separation_cue,
             upper: configs[k - 1].clone(),
-            spent: alone
-                .ignited_at(ignition)
-                .map_err(|e| model_err(spec, &field_of(k), e))?,
+            spent: alone,
             spent_offset_m: offsets[k - 1],
             spent_count: 1,
             spent_radius_m: 0.0,
             spent_parachutes: parachutes,
         });
-        previous_separation = separation_s;
     }
     let stack = configs.swap_remove(n);
     Ok((stack, stages))
+}
+
+/// A time the mission fixes before the flight, or a cue the flight decides it by.
+#[derive(Debug, Clone)]
+enum When {
+    At(f64),
+    Cue(Cue),
+}
+
+impl When {
+    /// `delay_s` later.
+    fn later(&self, delay_s: f64) -> When {
+        match self {
+            When::At(t) => When::At(t + delay_s),
+            When::Cue(Cue::Climbing {
+                height_agl_m,
+                delay_s: d,
+            }) => When::Cue(Cue::Climbing {
+                height_agl_m: *height_agl_m,
+                delay_s: d + delay_s,
+            }),
+            When::Cue(Cue::After { event, delay_s: d }) => When::Cue(Cue::After {
+                event: event.clone(),
+                delay_s: d + delay_s,
+            }),
+        }
+    }
+
+    /// A fixed time, or the event `event` plus `delay_s` when the flight decides it.
+    fn or_after(&self, event: String, delay_s: f64) -> When {
+        match self {
+            When::At(t) => When::At(t + delay_s),
+            When::Cue(_) => When::Cue(Cue::After { event, delay_s }),
+        }
+    }
+}
+
+/// When each stage's motors light and each stage separates. Index k counts motors from the top (0: `[motor]`,
+/// k: `stages[k-1].motor`); `separation[k-1]` is `stages[k-1]`'s.
+struct Timing {
+    ignition: Vec<When>,
+    separation: Vec<When>,
+}
+
+impl Timing {
+    /// From the bottom stage (lit on the pad) up: a separation after its burnout, at a time, at an altitude, after
+    /// apogee or after the ignition of the motor above; the motor above after the separation or burnout of the
+    /// stage below, at a time or at an altitude. `own[i]`: `stages[i]`'s mounts, times from its ignition.
+    fn of(spec: &MissionSpec, own: &[Vec<Mount>]) -> Result<Timing, MissionError> {
+        let n = spec.stages.len();
+        let burn = |mounts: &[Mount]| {
+            mounts
+                .iter()
+                .map(|m| m.ignition_s + m.motor.burn_time())
+                .fold(0.0, f64::max)
+        };
+        let mut ignition = vec![When::At(f64::INFINITY); n + 1];
+        let mut separation = vec![When::At(f64::INFINITY); n];
+        ignition[n] = When::At(0.0);
+        let mut previous_separation = 0.0;
+        for k in (1..=n).rev() {
+            let st = &spec.stages[k - 1];
+            let field = format!("stages[{}].separation", k - 1);
+            let burnout = ignition[k].or_after(format!("{}_burnout", st.name), 0.0);
+            let burnout = match burnout {
+                When::At(t) => When::At(t + burn(&own[k - 1])),
+                cue => cue,
+            };
+            let above = if k == 1 {
+                &spec.motor
+            } else {
+                &spec.stages[k - 2].motor
+            };
+            // The motor above, when its ignition does not wait for this separation.
+            let own_ignition = match above.ignition {
+                IgnitionSpec::AfterBurnout { delay_s } => Some(burnout.later(delay_s)),
+                IgnitionSpec::Time { time_s } => Some(When::At(time_s)),
+                IgnitionSpec::Altitude { height_m } => Some(When::Cue(Cue::Climbing {
+                    height_agl_m: height_m,
+                    delay_s: 0.0,
+                })),
+                IgnitionSpec::Default | IgnitionSpec::AfterSeparation { .. } => None,
+            };
+            let above_event = apogee_flight::mission::motor_event(
+                (k >= 2).then(|| spec.stages[k - 2].name.as_str()),
+                "ignition",
+            );
+            separation[k - 1] = match st.separation {
+                SeparationSpec::AfterBurnout { delay_s } => burnout.later(delay_s),
+                SeparationSpec::Time { time_s } => When::At(time_s),
+                SeparationSpec::Never => When::At(f64::INFINITY),
+                SeparationSpec::Altitude { height_m } => When::Cue(Cue::Climbing {
+                    height_agl_m: height_m,
+                    delay_s: 0.0,
+                }),
+                SeparationSpec::AfterApogee { delay_s } => When::Cue(Cue::After {
+                    event: "apogee".into(),
+                    delay_s,
+                }),
+                SeparationSpec::AfterUpperIgnition { delay_s } => match &own_ignition {
+                    Some(w) => w.or_after(above_event, delay_s),
+                    None => {
+                        return Err(model_err(
+                            spec,
+                            &format!("{field}.after"),
+                            "the motor above lights after this separation (checked when the mission is read)",
+                        ))
+                    }
+                },
+            };
+            if let When::At(separation_s) = separation[k - 1] {
+                if separation_s <= previous_separation && previous_separation.is_finite() {
+                    return Err(model_err(
+                        spec,
+                        &format!("{field}.time"),
+                        format!(
+                            "the stage would separate at {separation_s} s, not after the stage below it ({previous_separation} s); a stage separates after its ignition and after the stage below it"
+                        ),
+                    ));
+                }
+                previous_separation = separation_s;
+            }
+            ignition[k - 1] = match (own_ignition, &above.ignition) {
+                (Some(w), _) => w,
+                (None, IgnitionSpec::AfterSeparation { delay_s }) => {
+                    separation[k - 1].or_after(format!("{}_separation", st.name), *delay_s)
+                }
+                (None, _) => separation[k - 1].or_after(format!("{}_separation", st.name), 0.0),
+            };
+        }
+        Ok(Timing {
+            ignition,
+            separation,
+        })
+    }
+
+    /// Mounts whose times count from their motor's ignition, lit at motor k's time or on its cue.
+    fn lit(&self, k: usize, mut mounts: Vec<Mount>) -> Vec<Mount> {
+        for m in &mut mounts {
+            match self.ignition[k].later(m.ignition_s) {
+                When::At(t) => m.ignition_s = t,
+                When::Cue(c) => {
+                    m.ignition_s = f64::INFINITY;
+                    m.cue = Some(c);
+                }
+            }
+        }
+        mounts
+    }
 }
 
 /// The top stage's (`[rocket]`) parts, positions from the nose tip.
@@ -283,7 +425,8 @@ pub(crate) fn boosters(
                 set.mount.as_ref().map_or(lit, |m| lit + m.burnout_s()) + delay_s
             }
             SeparationSpec::Time { time_s } => time_s,
-            SeparationSpec::Never => continue,
+            // Read only for stages.
+            _ => continue,
         };
         if let Some(next) = stages.first().filter(|s| at >= s.separation_s) {
             return Err(model_err(
@@ -305,6 +448,7 @@ pub(crate) fn boosters(
         out.push(Stage {
             name: set.spec.name.clone(),
             separation_s: *at,
+            separation_cue: None,
             upper: carrying(spec, &bottom, &still_on)?,
             spent: alone,
             spent_offset_m: set.offset_m,

@@ -7,6 +7,7 @@ use super::{integration_error, position_velocity};
 use crate::body::{Body, FlightPhase};
 use crate::dynamics::{Descent, DESCENT_STATES};
 use crate::error::FlightError;
+use crate::mission::{Mission, Vehicle};
 use crate::segment::{advance, Equations, OutputGrid};
 use crate::trajectory::Phase;
 use apogee_numerics::Direction;
@@ -23,28 +24,30 @@ pub(crate) fn run(
     mut y: [f64; DESCENT_STATES],
 ) -> Result<FlightPhase, FlightError> {
     let m = body.m;
-    let mut descent = Descent::of(m, body.vehicle);
     let parachutes = body.parachutes;
+    let mut chute_cds = 0.0;
     body.h_next = 0.0;
     body.rec.grid = OutputGrid::after(t, 1.0 / m.options.descent_output_rate_hz);
     loop {
         if body.separation_due(t) {
             // A burnout at the separation's instant is the stack's (recorded before the vehicle changes).
             let (r, v) = position_velocity(&y);
-            body.burn_out_if_due(t, &r, &v);
+            body.motor_events_due(t, &r, &v);
             // A stage still attached after apogee: it separates in place (both bodies are point masses here).
-            record_row(body, &descent, t, &y);
-            let (r, v) = position_velocity(&y);
-            body.separate(t, r, v, None);
-            descent.set_vehicle(body.vehicle);
+            let vehicle = body.vehicle.clone();
+            record_row(body, &descent_of(m, &vehicle, chute_cds), t, &y);
+            body.separate(t, r, v, None)?;
         }
-        let burn_time = body.burn_time();
         let (r, v) = position_velocity(&y);
         // A motor still burning under canopy burns out here.
-        body.burn_out_if_due(t, &r, &v);
+        body.motor_events_due(t, &r, &v);
         body.chutes
-            .open_due(parachutes, &mut body.rec, &mut descent.chute_cds, t, &r, &v);
+            .open_due(parachutes, &mut body.rec, &mut chute_cds, t, &r, &v);
         body.chutes.resolve_after(parachutes, &body.rec);
+        body.resolve_cues(t)?;
+        if body.separation_due(t) {
+            continue;
+        }
         body.chutes
             .record_due_triggers(parachutes, &mut body.rec, t, &r, &v);
         if t >= m.options.max_time_s - 1e-12 {
@@ -55,13 +58,15 @@ pub(crate) fn run(
         }
         let mut t_end = body.chutes.next_opening(parachutes, m.options.max_time_s);
         t_end = body.chutes.next_trigger(t_end);
-        if !body.burnout_done {
-            // Segments end at burnout and at the thrust curve's kinks, as in free flight.
-            t_end = t_end.min(burn_time).min(body.next_thrust_break(t));
-        }
+        // Segments end at each motor's ignition and burnout and at the thrust curve's kinks, as in free flight.
+        t_end = t_end
+            .min(body.next_motor_event(t))
+            .min(body.next_thrust_break(t));
         if let Some(ts) = body.next_separation() {
             t_end = t_end.min(ts.max(t));
         }
+        let vehicle = body.vehicle.clone();
+        let descent = descent_of(m, &vehicle, chute_cds);
         let armed = body.chutes.armed_by_altitude(parachutes);
         let mut directions = vec![Direction::Falling; ALTITUDE_TRIGGERS];
         directions.extend(armed.iter().map(|_| Direction::Falling));
@@ -117,8 +122,16 @@ pub(crate) fn run(
         }
     }
     // The last row, on the ground.
-    record_row(body, &descent, t, &y);
+    let vehicle = body.vehicle.clone();
+    record_row(body, &descent_of(m, &vehicle, chute_cds), t, &y);
     Ok(FlightPhase::Landed)
+}
+
+/// The descent's equations for the vehicle with the open canopies' C_D S \[m^2\].
+fn descent_of<'a>(m: &'a Mission, vehicle: &'a Vehicle, chute_cds: f64) -> Descent<'a> {
+    let mut descent = Descent::of(m, vehicle);
+    descent.chute_cds = chute_cds;
+    descent
 }
 
 /// Records the output row of the state (t, y) from the diagnostics of its derivative.

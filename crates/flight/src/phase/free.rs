@@ -1,6 +1,6 @@
 //! Free flight: the 6-DOF rigid body on the core ([`crate::rigid_body`]) under the rocket's loads
-//! ([`crate::dynamics::Ascent`]). Segments end at burnout, at the thrust curve's kinks and at scheduled parachute
-//! openings. The phase ends at apogee (located as the zero of the vertical speed), at the opening of a parachute
+//! ([`crate::dynamics::Ascent`]). Segments end at each motor's ignition and burnout, at the thrust curve's kinks,
+//! at scheduled parachute openings and separations, and at the heights that cue an ignition or a separation. The phase ends at apogee (located as the zero of the vertical speed), at the opening of a parachute
 //! triggered before apogee, or at the ground.
 
 use super::{integration_error, position_velocity};
@@ -15,6 +15,8 @@ use apogee_numerics::Direction;
 /// Event functions of free flight.
 const APOGEE: usize = 0;
 const GROUND: usize = 1;
+/// The cues waiting for a height climbed through follow.
+const CLIMBING: usize = 2;
 
 /// Flies the body from (t, y) to the end of free flight.
 pub(crate) fn run(
@@ -24,27 +26,32 @@ pub(crate) fn run(
     t_rail_exit: f64,
 ) -> Result<FlightPhase, FlightError> {
     let m = body.m;
-    let mut ascent = Ascent::of(m, body.vehicle);
+    {
+        let (r, _) = position_velocity(&y);
+        body.climbed_already(t, &r)?;
+    }
     let next = loop {
         if body.separation_due(t) {
             // A burnout at the separation's instant is the stack's (recorded before the vehicle changes).
             let (r, v) = position_velocity(&y);
-            if body.burn_out_if_due(t, &r, &v) {
+            if body.motor_events_due(t, &r, &v) {
                 body.chutes.resolve_after(body.parachutes, &body.rec);
             }
             // The stack's last row, then the body flies on as the vehicle above the stage.
-            record_row(body, &ascent, t, &y, false);
-            let (r, v) = position_velocity(&y);
+            let vehicle = body.vehicle.clone();
+            record_row(body, &Ascent::of(m, &vehicle), t, &y, false);
             let attitude = ([y[6], y[7], y[8], y[9]], [y[10], y[11], y[12]]);
-            let (ru, vu) = body.separate(t, r, v, Some(attitude));
+            let (ru, vu) = body.separate(t, r, v, Some(attitude))?;
             y[..6].copy_from_slice(&[ru.x, ru.y, ru.z, vu.x, vu.y, vu.z]);
-            ascent = Ascent::of(m, body.vehicle);
         }
-        let burn_time = body.burn_time();
         let parachutes = body.parachutes;
         let (r, v) = position_velocity(&y);
-        if body.burn_out_if_due(t, &r, &v) {
+        if body.motor_events_due(t, &r, &v) {
             body.chutes.resolve_after(parachutes, &body.rec);
+        }
+        body.resolve_cues(t)?;
+        if body.separation_due(t) {
+            continue;
         }
         body.chutes
             .record_due_triggers(parachutes, &mut body.rec, t, &r, &v);
@@ -54,10 +61,11 @@ pub(crate) fn run(
                 y: [y[0], y[1], y[2], y[3], y[4], y[5]],
             };
         }
-        let mut t_end = m.options.max_time_s.min(body.next_thrust_break(t));
-        if !body.burnout_done {
-            t_end = t_end.min(burn_time);
-        }
+        let mut t_end = m
+            .options
+            .max_time_s
+            .min(body.next_thrust_break(t))
+            .min(body.next_motor_event(t));
         t_end = body.chutes.next_opening(parachutes, t_end);
         t_end = body.chutes.next_trigger(t_end);
         if t >= m.options.max_time_s {
@@ -66,6 +74,11 @@ pub(crate) fn run(
                 altitude_agl_m: body.height_agl(&r),
             });
         }
+        let vehicle = body.vehicle.clone();
+        let ascent = Ascent::of(m, &vehicle);
+        let climbing = body.climbing_cues();
+        let mut directions = vec![Direction::Falling, Direction::Falling];
+        directions.extend(climbing.iter().map(|_| Direction::Rising));
         let elevation = m.site.elevation_m;
         let stretch = advance(
             &m.options.solver,
@@ -82,13 +95,16 @@ pub(crate) fn run(
                     } else {
                         1.0
                     };
+                    for (k, (_, h)) in climbing.iter().enumerate() {
+                        g[CLIMBING + k] = loc.height_m - elevation - h;
+                    }
                 },
                 project: normalise,
             },
             t,
             y,
             t_end,
-            &[Direction::Falling, Direction::Falling],
+            &directions,
             &mut body.rec.grid,
         )
         .map_err(integration_error("ascent", t))?;
@@ -116,15 +132,17 @@ pub(crate) fn run(
                     y: [y[0], y[1], y[2], y[3], y[4], y[5]],
                 };
             }
-            Some(_) => {
+            Some(GROUND) => {
                 body.rec.event("landing", t, &r, &v);
                 break FlightPhase::Landed;
             }
+            Some(k) => body.climbed(&climbing[k - CLIMBING].0, t)?,
             None => {}
         }
     };
     // The last row of free flight, at its end.
-    record_row(body, &ascent, t, &y, false);
+    let vehicle = body.vehicle.clone();
+    record_row(body, &Ascent::of(m, &vehicle), t, &y, false);
     Ok(next)
 }
 

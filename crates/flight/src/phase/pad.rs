@@ -8,15 +8,10 @@ use crate::error::FlightError;
 
 /// Records ignition and the first output row, and finds liftoff.
 pub(crate) fn run(body: &mut Body) -> Result<FlightPhase, FlightError> {
-    let guide = Guide::new(body.m, body.vehicle);
-    let burn_time = body.burn_time();
-    body.ignition_done = true;
-    body.rec.event(
-        &body.vehicle.motor_event("ignition"),
-        0.0,
-        &guide.cg_position(0.0, 0.0),
-        &Vector3::zeros(),
-    );
+    let vehicle = body.vehicle.clone();
+    let guide = Guide::new(body.m, &vehicle);
+    let burn_time = vehicle.burnout_s();
+    body.motor_events_due(0.0, &guide.cg_position(0.0, 0.0), &Vector3::zeros());
     let (s0, _, _) = guide.record(body, 0.0, &[0.0, 0.0]);
     body.rec.samples.push(s0);
     body.rec.grid.next += body.rec.grid.dt;

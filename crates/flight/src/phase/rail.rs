@@ -123,9 +123,9 @@ impl<'a> Guide<'a> {
 /// Slides the body along the rail from liftoff until the aft button leaves it.
 pub(crate) fn run(body: &mut Body, t_liftoff: f64) -> Result<FlightPhase, FlightError> {
     let m = body.m;
-    let guide = Guide::new(m, body.vehicle);
+    let mut vehicle = body.vehicle.clone();
+    let mut guide = Guide::new(m, &vehicle);
     let parachutes = body.parachutes;
-    let burn_time = body.burn_time();
     let mut t = t_liftoff;
     let mut y = [0.0f64, 0.0];
     let mut highest = 0.0f64;
@@ -154,13 +154,11 @@ pub(crate) fn run(body: &mut Body, t_liftoff: f64) -> Result<FlightPhase, Flight
             pending.remove(0);
             continue;
         }
-        let t_end = if !body.burnout_done && t < burn_time {
-            burn_time
-        } else {
-            m.options.max_time_s
-        }
-        .min(body.next_thrust_break(t))
-        .min(body.chutes.next_trigger(f64::INFINITY));
+        let t_end = body
+            .next_motor_event(t)
+            .min(m.options.max_time_s)
+            .min(body.next_thrust_break(t))
+            .min(body.chutes.next_trigger(f64::INFINITY));
         let stretch = advance(
             &m.options.solver,
             body.h_next,
@@ -205,15 +203,15 @@ pub(crate) fn run(body: &mut Body, t_liftoff: f64) -> Result<FlightPhase, Flight
         if out.event == Some(FOOT) {
             // Back at the foot of the rail: held there while the motor burns, for good once it has burnt out.
             y = [0.0, 0.0];
-            if body.burnout_done {
+            if body.burnt_out(t) {
                 return Err(slid_back());
             }
         } else if out.event == Some(EXIT) {
             body.rec.event(name, t, &r, &v);
             pending.remove(0);
         } else {
-            let burnt_out_now = body.burn_out_if_due(t, &r, &v);
-            if body.burnout_done && y[0] <= 0.0 && y[1] <= 0.0 {
+            let burnt_out_now = body.motor_events_due(t, &r, &v);
+            if body.burnt_out(t) && y[0] <= 0.0 && y[1] <= 0.0 {
                 return Err(slid_back());
             }
             if !burnt_out_now && t >= m.options.max_time_s - 1e-12 {
@@ -223,10 +221,16 @@ pub(crate) fn run(body: &mut Body, t_liftoff: f64) -> Result<FlightPhase, Flight
                 });
             }
         }
-        // A trigger delayed from liftoff (or from an event on the rail) may come due on the rail.
+        // A trigger delayed from liftoff (or from an event on the rail) may come due on the rail, and a motor
+        // may be lit on a cue there (the rocket on the rail is then the vehicle with it).
         body.chutes.resolve_after(parachutes, &body.rec);
         body.chutes
             .record_due_triggers(parachutes, &mut body.rec, t, &r, &v);
+        body.resolve_cues(t)?;
+        if !std::ptr::eq(&*vehicle, &*body.vehicle) {
+            vehicle = body.vehicle.clone();
+            guide = Guide::new(m, &vehicle);
+        }
     }
     body.chutes.resolve_after(parachutes, &body.rec);
     Ok(FlightPhase::Free {

@@ -426,7 +426,7 @@ mod tests {
 
     /// Two stages, each with a motor in the configuration: the booster becomes `[[stages]]` with its
     /// configuration's separation (at its ejection charge, 2 s after burnout, plus 0.5 s), the sustainer's motor
-    /// lights at the booster's burnout plus 1 s (1.5 s after the separation, hot staging aside), the booster's
+    /// lights at the booster's burnout plus 1 s (1.5 s before the separation: hot staging, on the stack), the booster's
     /// cluster of three is a count and a ring, and positions are from each stage's forward end.
     #[test]
     fn stages_are_imported_as_stages() {
@@ -470,12 +470,12 @@ mod tests {
         // Ejection charge: burnout + the motor's 2 s delay, then the configuration's 0.5 s.
         assert_eq!(st["separation"]["after"].as_str(), Some("burnout"));
         assert_eq!(st["separation"]["delay"].as_str(), Some("2.5 s"));
-        // The sustainer lights at the booster's burnout + 1 s, which is before the separation: at the separation.
+        // The sustainer lights at the booster's burnout + 1 s, which is before the separation: on the stack.
         assert_eq!(
             t["motor"]["ignition"]["after"].as_str(),
-            Some("booster_separation")
+            Some("booster_burnout")
         );
-        assert_eq!(t["motor"]["ignition"]["delay"].as_str(), Some("0.0 s"));
+        assert_eq!(t["motor"]["ignition"]["delay"].as_str(), Some("1.0 s"));
         assert!(
             imp.notes.iter().any(|n| n.contains("hot staging")),
             "{:?}",

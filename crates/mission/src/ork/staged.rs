@@ -8,7 +8,8 @@
 //! - a stage separates at its motor's `burnout` plus the delay, at its `ejection` charge (burnout plus the
 //!   motor's ejection delay) plus the delay, or at the `upperignition` of the motor above plus the delay;
 //! - the motor above lights at the stage below's `burnout` or `ejection` charge plus its delay (`automatic`
-//!   is the ejection charge of the stage below for any stage but the bottom one, which lights at launch).
+//!   is the ejection charge of the stage below for any stage but the bottom one, which lights at launch):
+//!   after the separation, or on the stack before it (hot staging, written as after the stage below's burnout).
 
 use std::fmt::Write as _;
 
@@ -233,7 +234,7 @@ pub(crate) fn plan(d: &Design, cfg: Option<&str>, notes: &mut Vec<String>) -> Op
             "ejection" | "automatic" => charge + above.ignition_delay,
             other => {
                 notes.push(format!(
-                    "stage {}: its motor lights at {other:?}, before the stage below separates (hot staging is not flown); it lights at the separation",
+                    "stage {}: its motor lights at {other:?}, which is not flown for a motor above a stage; it lights at the separation",
                     q(&d.stage_names[k - 1])
                 ));
                 f64::NAN
@@ -266,20 +267,26 @@ pub(crate) fn plan(d: &Design, cfg: Option<&str>, notes: &mut Vec<String>) -> Op
             ),
             None => "\"never\"".to_string(),
         });
-        let upper_delay = match separation_off {
-            Some(off) if ignition_off.is_finite() => {
-                if ignition_off < off - 1e-9 {
-                    notes.push(format!(
-                        "stage {}: its motor would light {} s before the stage below separates (hot staging is not flown); it lights at the separation",
-                        q(&d.stage_names[k - 1]),
-                        f(off - ignition_off)
-                    ));
-                }
-                (ignition_off - off).max(0.0)
+        // The motor above lights after the separation, or before it on the stack (hot staging): after the
+        // stage below's burnout.
+        ignitions[k - 1] = Some(match separation_off {
+            Some(off) if ignition_off.is_finite() && ignition_off < off - 1e-9 => {
+                notes.push(format!(
+                    "stage {}: its motor lights {} s before the stage below separates: hot staging, flown on the stack",
+                    q(&d.stage_names[k - 1]),
+                    f(off - ignition_off)
+                ));
+                (
+                    format!("{}_burnout", stage_name(d, k)),
+                    ignition_off.max(0.0),
+                )
             }
-            _ => 0.0,
-        };
-        ignitions[k - 1] = Some((format!("{}_separation", stage_name(d, k)), upper_delay));
+            Some(off) if ignition_off.is_finite() => (
+                format!("{}_separation", stage_name(d, k)),
+                (ignition_off - off).max(0.0),
+            ),
+            _ => (format!("{}_separation", stage_name(d, k)), 0.0),
+        });
     }
     notes.push(format!(
         "{n} stages flown as stages: each spent stage separates and flies to its own landing as a point mass with its own estimated drag"
