@@ -164,6 +164,13 @@ impl<'a> Ascent<'a> {
             0.0
         };
         f.x += thrust;
+        // Off the axis when motors of a cluster fail to light.
+        if powered {
+            let (my, mz) = veh.thrust_moment(t, air.pressure_pa);
+            let k = m.perturbation.thrust(t);
+            mom.y += my * k;
+            mom.z += mz * k;
+        }
 
         // Aerodynamic coefficients at the total angle of attack of the air velocity at the centre of mass.
         let lat = (vb.y * vb.y + vb.z * vb.z).sqrt();

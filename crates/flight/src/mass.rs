@@ -142,56 +142,73 @@ impl Vehicle {
     /// Mass properties at flight time `t`. A mount before its ignition is full and gives no thrust. The motors of
     /// a cluster sit on a ring of radius r about the axis: each adds m r^2 to the axial inertia, and N motors
     /// evenly spaced (N >= 2) add N m r^2 / 2 about each transverse axis (the parallel-axis theorem, Meriam &
-    /// Kraige app. B; sum of cos^2 over N even angles is N/2).
+    /// Kraige app. B; sum of cos^2 over N even angles is N/2). A motor that fails to light stays full; with it
+    /// the ring is no longer even, and the transverse inertia taken is the mean of the two transverse axes',
+    /// sum m_k r^2 / 2 (exact for that mean), while the small sideways shift of the centre of mass (the unlit
+    /// propellant's m r / M) is neglected: the centre of mass stays on the axis.
     pub fn mass_state(&self, t: f64) -> MassState {
         let mut mass = self.dry_mass_kg;
         let mut moment = self.dry_mass_kg * self.dry_cg_m;
         let mut flow = 0.0;
         let mut thrust = 0.0;
-        let mut states = [(0.0, 0.0, 0.0, 0.0, 0.0); 4];
+        // Each mount's motors (lit, and unlit when some fail): (mass, x, own axial and transverse inertia,
+        // motors, ring radius^2, on a ring).
+        let mut parts = [(0.0, 0.0, 0.0, 0.0, 0.0, 0.0, false); 4];
         let mut more = Vec::new();
-        for (k, mount) in self.mounts.iter().enumerate() {
+        let mut k = 0;
+        let mut push = |entry| {
+            if k < parts.len() {
+                parts[k] = entry;
+            } else {
+                more.push(entry);
+            }
+            k += 1;
+        };
+        for mount in &self.mounts {
             let tau = t - mount.ignition_s;
             let mut m = mount.motor.state(tau);
             if tau < 0.0 {
                 m.thrust_n = 0.0;
                 m.mass_flow_kg_s = 0.0;
             }
-            let n = mount.count as f64;
-            let x = mount.position_m - m.center_from_nozzle_m;
-            mass += n * m.mass_kg;
-            moment += n * m.mass_kg * x;
-            flow += n * m.mass_flow_kg_s;
-            thrust += n * m.thrust_n;
-            let entry = (
-                n * m.mass_kg,
-                x,
-                m.inertia_axial_kgm2,
-                m.inertia_transverse_kgm2,
-                n,
-            );
-            if k < states.len() {
-                states[k] = entry;
-            } else {
-                more.push(entry);
+            let r2 = mount.radius_m * mount.radius_m;
+            let ring = mount.count >= 2;
+            let mut add = |m: &apogee_propulsion::MotorState, n: f64| {
+                let x = mount.position_m - m.center_from_nozzle_m;
+                mass += n * m.mass_kg;
+                moment += n * m.mass_kg * x;
+                flow += n * m.mass_flow_kg_s;
+                thrust += n * m.thrust_n;
+                (
+                    n * m.mass_kg,
+                    x,
+                    m.inertia_axial_kgm2,
+                    m.inertia_transverse_kgm2,
+                    n,
+                    r2,
+                    ring,
+                )
+            };
+            let lit = add(&m, mount.lit_count() as f64);
+            push(lit);
+            if !mount.unlit.is_empty() {
+                let mut full = mount.motor.state(0.0);
+                full.thrust_n = 0.0;
+                full.mass_flow_kg_s = 0.0;
+                let unlit = add(&full, mount.unlit.len() as f64);
+                push(unlit);
             }
         }
         let cg = moment / mass;
         let d_dry = self.dry_cg_m - cg;
         let mut axial = self.dry_inertia_axial_kgm2;
         let mut transverse = self.dry_inertia_transverse_kgm2 + self.dry_mass_kg * d_dry * d_dry;
-        let count = self.mounts.len();
-        for (mount, &(mass_k, x, ia, itr, n)) in self
-            .mounts
-            .iter()
-            .zip(states.iter().take(count.min(4)).chain(more.iter()))
-        {
+        for &(mass_k, x, ia, itr, n, r2, ring) in parts.iter().take(k.min(4)).chain(more.iter()) {
             let d = x - cg;
-            let r2 = mount.radius_m * mount.radius_m;
             axial += n * ia + mass_k * r2;
             transverse += n * itr;
             transverse += mass_k * d * d;
-            if mount.count >= 2 {
+            if ring {
                 transverse += 0.5 * mass_k * r2;
             }
         }
@@ -237,11 +254,32 @@ impl Vehicle {
         for m in &self.mounts {
             if m.burning(t) {
                 thrust += m.motor.thrust_at(t - m.ignition_s, pressure_pa).max(0.0)
-                    * m.count as f64
+                    * m.lit_count() as f64
                     * m.thrust_scale;
             }
         }
         thrust
+    }
+
+    /// Moment of the thrust about the centre of mass, (pitch y, yaw z) in body axes \[N m\], when motors of a
+    /// cluster fail to light: the lit motors' thrusts T along x at (0, r cos phi_k, r sin phi_k) give
+    /// sum r_k x F_k = T r sum_lit (0, sin phi_k, -cos phi_k), and since the sum over the whole even ring is zero,
+    /// that is T r sum_unlit (0, -sin phi_k, cos phi_k). Zero when every motor lights.
+    #[inline]
+    pub fn thrust_moment(&self, t: f64, pressure_pa: f64) -> (f64, f64) {
+        let mut moment = (0.0, 0.0);
+        for m in &self.mounts {
+            if m.unlit.is_empty() || m.count < 2 || !m.burning(t) {
+                continue;
+            }
+            let one = m.motor.thrust_at(t - m.ignition_s, pressure_pa).max(0.0) * m.thrust_scale;
+            for &k in &m.unlit {
+                let phi = std::f64::consts::TAU * k as f64 / m.count as f64;
+                moment.0 -= one * m.radius_m * phi.sin();
+                moment.1 += one * m.radius_m * phi.cos();
+            }
+        }
+        moment
     }
 
     /// Jet damping coefficient sum mdot_i l_i^2 at flight time `t` for the mass state `ms`, with l_i the
@@ -257,7 +295,8 @@ impl Vehicle {
         for m in &self.mounts {
             if m.burning(t) {
                 let le = m.position_m - cg_m;
-                jd += m.motor.state(t - m.ignition_s).mass_flow_kg_s * m.count as f64 * le * le;
+                jd +=
+                    m.motor.state(t - m.ignition_s).mass_flow_kg_s * m.lit_count() as f64 * le * le;
             }
         }
         jd

@@ -89,6 +89,10 @@ pub struct Mount {
     /// What lights the mount when its time is not known before the flight (an altitude, or an event whose time
     /// the flight decides). `ignition_s` is infinite until the cue comes.
     pub cue: Option<Cue>,
+    /// The motors of the mount that fail to light (0-based; motor k sits at roll angle 2 pi k / count from the
+    /// body y axis toward z): they stay full, give no thrust, and the thrust of the others, off the axis, has a
+    /// moment about the centre of mass. Sorted, each below `count`; empty when every motor lights.
+    pub unlit: Vec<u32>,
 }
 
 /// A cue whose time the flight decides: what lights a motor or separates a stage when that time is not known
@@ -114,6 +118,7 @@ impl Mount {
             thrust_scale: 1.0,
             stage: None,
             cue: None,
+            unlit: Vec::new(),
         }
     }
 
@@ -122,9 +127,15 @@ impl Mount {
         self.ignition_s + self.motor.burn_time()
     }
 
-    /// Whether the mount burns at flight time `t`.
+    /// Whether the mount burns at flight time `t` (one of its motors at least lights).
     pub fn burning(&self, t: f64) -> bool {
-        t >= self.ignition_s && t < self.burnout_s()
+        t >= self.ignition_s && t < self.burnout_s() && self.lit_count() > 0
+    }
+
+    /// How many of the mount's motors light.
+    #[inline]
+    pub fn lit_count(&self) -> u32 {
+        self.count - self.unlit.len() as u32
     }
 }
 

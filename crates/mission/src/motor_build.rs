@@ -22,6 +22,7 @@ pub(crate) fn mount(m: &MotorSpec, motor: MotorCurve, offset_m: f64) -> Mount {
         thrust_scale: m.thrust_scale,
         stage: None,
         cue: None,
+        unlit: m.unlit.clone(),
     }
 }
 
@@ -133,6 +134,8 @@ fn solid_motor(
         key.ignition_after = None;
         key.count = 1;
         key.cluster_radius_m = 0.0;
+        key.unlit = Vec::new();
+        key.misfire_probability = 0.0;
         key.mounts = Vec::new();
         key.delay_in_stage_s = 0.0;
         format!("{key:?}")

@@ -526,6 +526,7 @@ fn parse_hybrid_motor(t: &Table) -> Result<MotorSpec, MissionError> {
     let dry = engine.engine.dry.clone();
     let (ignition, ignition_after) = parse_ignition(t)?;
     let (count, cluster_radius_m) = parse_cluster(t)?;
+    let (unlit, misfire_probability) = parse_misfire(t, count)?;
     let m = MotorSpec {
         file: std::path::PathBuf::from(&source),
         position_m: t.quantity("position", D::Length, POS)?,
@@ -546,6 +547,8 @@ fn parse_hybrid_motor(t: &Table) -> Result<MotorSpec, MissionError> {
         ignition_after,
         count,
         cluster_radius_m,
+        unlit,
+        misfire_probability,
         mounts: Vec::new(),
         delay_in_stage_s: 0.0,
     };
@@ -558,6 +561,8 @@ fn parse_hybrid_motor(t: &Table) -> Result<MotorSpec, MissionError> {
         "ignition",
         "count",
         "cluster_radius",
+        "unlit",
+        "misfire_probability",
         "mounts",
         "ignition_delay",
     ])?;
@@ -576,6 +581,50 @@ fn parse_cluster(t: &Table) -> Result<(u32, f64), MissionError> {
         ));
     }
     Ok((count, radius))
+}
+
+/// `unlit = [2, ...]`, the motors of the mount (numbered 1 to `count` around the ring) that fail to light, and
+/// `misfire_probability`, each motor's chance of failing to light in a Monte Carlo flight (written as `unlit`
+/// per flight by the runner). Returned 0-based.
+fn parse_misfire(t: &Table, count: u32) -> Result<(Vec<u32>, f64), MissionError> {
+    let accepted = format!(
+        "an array of motor numbers, each from 1 to count ({count}) and given once: the motors of the mount that fail to light"
+    );
+    let mut unlit: Vec<u32> = Vec::new();
+    match t.raw("unlit") {
+        None => {}
+        Some(toml::Value::Array(items)) => {
+            for item in items {
+                let k = item
+                    .as_integer()
+                    .filter(|k| (1..=count as i64).contains(k))
+                    .ok_or_else(|| t.error("unlit", item, accepted.as_str()))?;
+                let k = (k - 1) as u32;
+                if unlit.contains(&k) {
+                    return Err(t.error("unlit", item, accepted.as_str()));
+                }
+                unlit.push(k);
+            }
+        }
+        Some(other) => return Err(t.error("unlit", other, accepted.as_str())),
+    }
+    unlit.sort_unstable();
+    let p = t.quantity_or("misfire_probability", D::Dimensionless, NONNEG, 0.0)?;
+    if p >= 1.0 {
+        return Err(t.error(
+            "misfire_probability",
+            p,
+            "a probability from 0 up to (not including) 1: each motor's chance of failing to light in a Monte Carlo flight",
+        ));
+    }
+    if p > 0.0 && !unlit.is_empty() {
+        return Err(t.error(
+            "misfire_probability",
+            p,
+            "no misfire_probability beside unlit: either the motors that fail to light (unlit), or each motor's chance of failing in a Monte Carlo run",
+        ));
+    }
+    Ok((unlit, p))
 }
 
 /// `ignition = { after = "<event>", delay = <time> }`, the air-start of a motor above a stage.
@@ -726,6 +775,7 @@ fn parse_mount(t: &Table) -> Result<MotorSpec, MissionError> {
     };
     let (ignition, ignition_after) = parse_ignition(t)?;
     let (count, cluster_radius_m) = parse_cluster(t)?;
+    let (unlit, misfire_probability) = parse_misfire(t, count)?;
     let m = MotorSpec {
         file,
         position_m: t.quantity("position", D::Length, POS)?,
@@ -742,6 +792,8 @@ fn parse_mount(t: &Table) -> Result<MotorSpec, MissionError> {
         ignition_after,
         count,
         cluster_radius_m,
+        unlit,
+        misfire_probability,
         mounts: Vec::new(),
         delay_in_stage_s: 0.0,
     };
@@ -752,6 +804,8 @@ fn parse_mount(t: &Table) -> Result<MotorSpec, MissionError> {
         "ignition_delay",
         "count",
         "cluster_radius",
+        "unlit",
+        "misfire_probability",
         "ignition",
         "hybrid",
         "thrust_scale",

@@ -82,6 +82,13 @@ fn parse_pod(t: &Table, drag_estimated: bool) -> Result<PodSpec, MissionError> {
                     "one motor in each pod (the set's count makes the cluster)",
                 ));
             }
+            if !m.unlit.is_empty() || m.misfire_probability > 0.0 {
+                return Err(mt.error(
+                    if m.unlit.is_empty() { "misfire_probability" } else { "unlit" },
+                    "given",
+                    "no misfire for a pod's motor (a pod set's motors light together with their airframe's)",
+                ));
+            }
             Some(m)
         }
     };

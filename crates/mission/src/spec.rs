@@ -433,6 +433,10 @@ pub struct MotorSpec {
     /// `cluster_radius` (default 0) when more than one.
     pub count: u32,
     pub cluster_radius_m: f64,
+    /// The motors of the mount that fail to light (`unlit`, numbered from 1 in the file; 0-based here).
+    pub unlit: Vec<u32>,
+    /// Each motor's chance of failing to light in a Monte Carlo flight (`misfire_probability`, default 0).
+    pub misfire_probability: f64,
     /// Further motor mounts of the same stage (`[[motor.mounts]]`), burning with this one.
     pub mounts: Vec<MotorSpec>,
     /// For a further mount: its ignition after the stage's own (`ignition_delay`, default 0).

@@ -17,6 +17,7 @@ mod docpath;
 pub mod hazard;
 mod journal;
 pub mod landing;
+pub mod misfire;
 pub mod noise;
 mod progress;
 pub mod runner;

@@ -90,6 +90,8 @@ pub struct Study {
     pub grid: Vec<f64>,
     /// Length of the sampled noise paths, s.
     noise_t_end: f64,
+    /// The motor mounts whose motors may fail to light (`misfire_probability`), drawn per flight.
+    misfires: Vec<crate::misfire::Misfire>,
     /// Files and models shared by the flights' builds (and by the studies derived by
     /// [`Study::with_settings`]).
     cache: std::sync::Arc<apogee_mission::BuildCache>,
@@ -271,7 +273,16 @@ impl Study {
         let file = path.display().to_string();
         let sha = sha.to_string();
         let set = dispersion::read(&doc, &file, DEFAULTS)?;
-        let nominal = build(&dispersion::nominal(&doc), path, &sha, &cache)?;
+        let nominal_doc = dispersion::nominal(&doc);
+        let misfires = match nominal_doc.as_table() {
+            Some(t) => crate::misfire::sites(&apogee_mission::MissionSpec::from_table(
+                t,
+                path,
+                sha.clone(),
+            )?),
+            None => Vec::new(),
+        };
+        let nominal = build(&nominal_doc, path, &sha, &cache)?;
         let nominal_flight = apogee_flight::simulate(&nominal).map_err(|e| McError::Flight {
             index: None,
             message: e.to_string(),
@@ -292,6 +303,7 @@ impl Study {
             nominal_flight,
             grid,
             noise_t_end,
+            misfires,
             cache,
         })
     }
@@ -314,12 +326,14 @@ impl Study {
             .collect()
     }
 
-    /// Names of the drawn columns of flights.csv.
+    /// Names of the drawn columns of flights.csv: the dispersed fields, then the number of motors that failed
+    /// to light in each mount with a misfire probability.
     pub fn drawn_columns(&self) -> Vec<String> {
         self.set
             .dispersions
             .iter()
             .map(|d| d.path.clone())
+            .chain(self.misfires.iter().map(|m| m.column.clone()))
             .collect()
     }
 
@@ -349,7 +363,17 @@ impl Study {
                 );
             }
         }
-        let drawn: Vec<f64> = drawn.into_iter().map(|(_, v)| v).collect();
+        let mut drawn: Vec<f64> = drawn.into_iter().map(|(_, v)| v).collect();
+        // Each motor that may fail to light, from a stream of its own (as the turbulence's).
+        if !self.misfires.is_empty() {
+            // "misfire!" in ASCII.
+            let mut misfire_rng = flight_rng(seed ^ 0x6D69_7366_6972_6521, index);
+            drawn.extend(crate::misfire::draw(
+                &self.misfires,
+                &mut doc,
+                &mut misfire_rng,
+            ));
+        }
         let failed = |why: String, drawn: Vec<f64>| FlightRecord {
             index,
             status: format!("failed: {}", why.replace(['\n', '\r'], " ")),
@@ -361,14 +385,15 @@ impl Study {
             ],
             grid: vec![f64::NAN; self.grid.len() * GRID_VARIABLES.len()],
         };
-        let mut mission = if self.set.dispersions.is_empty() && !turbulent {
-            self.nominal.clone()
-        } else {
-            match build(&doc, &self.mission_path, &self.mission_sha256, &self.cache) {
-                Ok(m) => m,
-                Err(e) => return failed(e.to_string(), drawn),
-            }
-        };
+        let mut mission =
+            if self.set.dispersions.is_empty() && !turbulent && self.misfires.is_empty() {
+                self.nominal.clone()
+            } else {
+                match build(&doc, &self.mission_path, &self.mission_sha256, &self.cache) {
+                    Ok(m) => m,
+                    Err(e) => return failed(e.to_string(), drawn),
+                }
+            };
         for spec in &self.set.noises {
             let s = noise::sample(spec, self.noise_t_end, &mut rng);
             let series =
