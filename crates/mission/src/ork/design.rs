@@ -357,9 +357,9 @@ fn resolve_radii(parts: &mut [Part]) {
     }
 }
 
-/// Structure mass of a body part from its material: a tube's wall, or a thin shell over the shape's profile
-/// for noses and transitions (OpenRocket integrates the solid between the outer and inner surfaces; the thin
-/// shell differs from it by the order of thickness / radius), plus its shoulders as tubes.
+/// Structure mass of a body part from its material: a tube's wall, or for noses and transitions the solid
+/// between the profile and the inner surface a wall thickness inside it (`shapes::shell`), plus its shoulders as
+/// tubes.
 fn part_mass(p: &Part) -> Vec<MassElem> {
     let (rf, ra) = (p.fore_r.unwrap_or(0.0), p.aft_r.unwrap_or(0.0));
     let mut v = Vec::new();

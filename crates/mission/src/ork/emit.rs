@@ -184,10 +184,10 @@ pub(crate) fn mission(
         ));
     }
     notes.push(format!(
-        "{} mass {mass:.4} kg and centre of mass {cg:.4} m: sum of OpenRocket's mass overrides (overridemass/overridecg, with overridesubcomponents, and stage overrides), mass components, recovery devices (canopy area x surface density + lines) and structure from geometry x material density (tube walls; noses and transitions as thin shells over their profile, or solid when filled; fins as flat plates)",
+        "{} mass {mass:.4} kg and centre of mass {cg:.4} m: sum of OpenRocket's mass overrides (overridemass/overridecg, with overridesubcomponents, and stage overrides), mass components, recovery devices (canopy area x surface density + lines) and structure from geometry x material density (tube walls; noses and transitions as shells of their wall thickness inside their profile, or solid when filled; fins as flat plates)",
         if plan.is_some() { "top stage" } else { "rocket" }
     ));
-    notes.push(format!("inertias estimated ({ia:.5}, {it:.4} kg m^2): each mass element as a hollow or solid cylinder, thin shell or flat fin plate on the axis, summed with the parallel-axis theorem; the .ork has no inertias"));
+    notes.push(format!("inertias estimated ({ia:.5}, {it:.4} kg m^2): each mass element as a hollow or solid cylinder, shell of revolution or flat fin plate on the axis, summed with the parallel-axis theorem; the .ork has no inertias"));
 
     // The motors of the configuration, per stage.
     let motors = super::staged::motors_of(&d, cfg, &plan, &mut notes);

@@ -1,4 +1,4 @@
-//! Nose-cone and transition profiles of OpenRocket's shapes, and the mass properties of thin shells of
+//! Nose-cone and transition profiles of OpenRocket's shapes, and the mass properties of shells and solids of
 //! revolution and cylinders used to estimate structure masses and inertias.
 
 use std::f64::consts::PI;
@@ -149,9 +149,13 @@ pub(crate) fn solid_of_revolution(
     }
 }
 
-/// A thin shell of revolution of wall `t` and density `rho` whose radius along its length `len` (fore end at
-/// `top`) is `profile(x)`: mass = rho t ∫ 2 pi r ds, integrated with the midpoint rule over 200 slices, each
-/// slice a thin ring (I_axial = m r^2, I_transverse = m r^2 / 2 about its centre).
+/// A shell of revolution of wall `t` (measured normal to the surface) and density `rho` whose outer radius along
+/// its length `len` (fore end at `top`) is `profile(x)`, integrated with the midpoint rule over 200 slices. Each
+/// slice is an annulus from the outer radius r in to r - t ds/dx (the wall's radial extent where the surface
+/// slopes at ds/dx), solid where that would be below the axis (near a tip), so the volume is pi (r^2 - r_i^2) dx
+/// rather than the thin shell's 2 pi r t ds, which counts the wall twice where it is thick against the radius
+/// (about 13% too much for a 2 mm wall on a 29 mm nose). An annulus has I_axial = m (r^2 + r_i^2) / 2 and
+/// I_transverse = m (r^2 + r_i^2) / 4 about its centre (Meriam & Kraige app. B).
 pub(crate) fn shell(
     rho: f64,
     t: f64,
@@ -169,17 +173,18 @@ pub(crate) fn shell(
         };
     }
     let dx = len / N as f64;
-    let (mut m, mut mx, mut mr2, mut mx2) = (0.0, 0.0, 0.0, 0.0);
+    let (mut m, mut mx, mut mk2, mut mx2) = (0.0, 0.0, 0.0, 0.0);
     for i in 0..N {
         let (x0, x1) = (i as f64 * dx, (i + 1) as f64 * dx);
         let (r0, r1) = (profile(x0), profile(x1));
-        let rm = (r0 + r1) / 2.0;
+        let ro = (r0 + r1) / 2.0;
         let ds = (dx * dx + (r1 - r0).powi(2)).sqrt();
-        let dm = rho * t * 2.0 * PI * rm * ds;
+        let ri = (ro - t * ds / dx).max(0.0);
+        let dm = rho * PI * (ro * ro - ri * ri) * dx;
         let xm = (x0 + x1) / 2.0;
         m += dm;
         mx += dm * xm;
-        mr2 += dm * rm * rm;
+        mk2 += dm * (ro * ro + ri * ri);
         mx2 += dm * xm * xm;
     }
     if m <= 0.0 {
@@ -194,8 +199,8 @@ pub(crate) fn shell(
     MassElem {
         m,
         x: top + xc,
-        ka2: mr2 / m,
-        kt2: mr2 / (2.0 * m) + (mx2 / m - xc * xc).max(0.0),
+        ka2: mk2 / (2.0 * m),
+        kt2: mk2 / (4.0 * m) + (mx2 / m - xc * xc).max(0.0),
     }
 }
 
@@ -252,13 +257,30 @@ mod tests {
         assert!((rho - (0.09 + 0.0025) / 0.1).abs() < 1e-12);
     }
 
+    /// A conical shell of wall t (normal to the surface) is the solid cone less the inner cone of the same half
+    /// angle a, its apex t / sin a aft: V = pi / 3 (R^2 L - R_i^2 L_i), R_i = R - t / cos a, L_i = L - t / sin a,
+    /// each cone's centroid 3/4 of its length from its apex. The thin shell (t times the lateral area
+    /// pi R sqrt(R^2 + L^2)) is 2% above it here and far more for a thick wall.
     #[test]
-    fn cone_shell_matches_lateral_area() {
-        // Lateral area of a cone = pi R sqrt(R^2 + L^2); centroid of a conical shell at 2/3 L from the tip.
-        let e = shell(1000.0, 0.001, 0.3, 0.0, |x| 0.05 * x / 0.3);
-        let area = PI * 0.05 * (0.05f64.powi(2) + 0.09).sqrt();
-        assert!((e.m - 1000.0 * 0.001 * area).abs() < 1e-6);
-        assert!((e.x - 0.2).abs() < 1e-4);
+    fn cone_shell_is_the_cone_less_its_inner_cone() {
+        let (rr, l) = (0.05f64, 0.3f64);
+        let a = (rr / l).atan();
+        for t in [0.001, 0.004] {
+            let e = shell(1000.0, t, l, 0.0, |x| rr * x / l);
+            let (ri, li) = (rr - t / a.cos(), l - t / a.sin());
+            let (vo, vi) = (PI / 3.0 * rr * rr * l, PI / 3.0 * ri * ri * li);
+            let v = vo - vi;
+            assert!(
+                (e.m - 1000.0 * v).abs() < 1e-6 * e.m.max(1.0),
+                "{t}: {} vs {}",
+                e.m,
+                1000.0 * v
+            );
+            let xc = (vo * 0.75 * l - vi * (t / a.sin() + 0.75 * li)) / v;
+            assert!((e.x - xc).abs() < 1e-4, "{t}: {} vs {xc}", e.x);
+            let thin = 1000.0 * t * PI * rr * (rr * rr + l * l).sqrt();
+            assert!(thin > e.m * 1.01);
+        }
     }
 
     #[test]
