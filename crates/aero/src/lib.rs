@@ -32,7 +32,8 @@ mod test_support;
 
 pub use barrowman::{Barrowman, FinSetAero, LiftingSurface, SurfaceKind};
 pub use buildup::{
-    BuildupOptions, DragBreakdown, DragBuildup, FinProfile, Finish, FrictionModel, LaunchGuides,
+    BoundaryLayerPlace, BuildupOptions, DragBreakdown, DragBuildup, FinProfile, Finish,
+    FrictionModel, LaunchGuides,
 };
 pub use drag::{parse_mach_cd_csv, read_mach_cd_csv, DragTable};
 pub use error::AeroError;

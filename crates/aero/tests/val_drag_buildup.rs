@@ -175,6 +175,7 @@ fn valetudo_lugs() -> LaunchGuides {
         count: 2,
         frontal_area_m2: launch_lug_area(0.007, 0.007, 0.03),
         length_over_diameter: 0.03 / 0.014,
+        in_boundary_layer: None,
     }
 }
 

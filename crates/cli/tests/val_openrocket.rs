@@ -26,18 +26,18 @@ const CASES: &[Case] = &[
     Case { file: "ARC payload rocket.ork", measured_percent: -0.1, why: "" },
     Case { file: "Airstart timing.ork", measured_percent: 1.8, why: "drag estimate" },
     Case { file: "Base drag hack (short-wide).ork", measured_percent: 0.0, why: "" },
-    Case { file: "Chute release.ork", measured_percent: -1.6, why: "" },
+    Case { file: "Chute release.ork", measured_percent: -1.4, why: "" },
     Case { file: "Clustered motors.ork", measured_percent: -2.7, why: "drag estimate" },
     Case { file: "Deployable payload.ork", measured_percent: -1.5, why: "the payload stage has no motor: flown as one body" },
-    Case { file: "Dual parachute deployment.ork", measured_percent: -1.6, why: "" },
+    Case { file: "Dual parachute deployment.ork", measured_percent: -1.4, why: "" },
     Case { file: "Parallel booster staging.ork", measured_percent: -0.9, why: "the default configuration gives the boosters no motor: they stay on, adding their mass and drag" },
     Case { file: "Pods--airframes and winglets.ork", measured_percent: -0.8, why: "a winged glider shape with pods of one or two fins at odd roll angles: flown axially symmetric" },
-    Case { file: "Pods--powered with recovery deployment.ork", measured_percent: -1.0, why: "a booster-only configuration with powered single pods at 120 degrees: flown axially symmetric" },
+    Case { file: "Pods--powered with recovery deployment.ork", measured_percent: -0.7, why: "a booster-only configuration with powered single pods at 120 degrees: flown axially symmetric" },
     Case { file: "Simulation extensions.ork", measured_percent: -0.3, why: "" },
     Case { file: "Simulation scripting.ork", measured_percent: -0.4, why: "" },
     Case { file: "Three stage low power rocket.ork", measured_percent: -3.6, why: "drag estimate of the small stages" },
     Case { file: "Tube fin rocket.ork", measured_percent: -0.2, why: "" },
-    Case { file: "Two stage high power rocket.ork", measured_percent: -2.4, why: "" },
+    Case { file: "Two stage high power rocket.ork", measured_percent: -2.0, why: "" },
 ];
 
 /// One design flown: (apogee, time to apogee, max speed, flight time) by apogee and by OpenRocket, and the

@@ -13,10 +13,10 @@ use apogee_aero::{
 };
 use std::sync::Arc;
 
-/// Launch guides for the drag build-up (OpenRocket technical documentation sec. 3.4.6): a lug's frontal
-/// area by eq. 3.96 with l/d its length over outer diameter; a rail button as a pin as long as it is wide
-/// (l/d = 1) with its frontal area width x height.
-fn launch_guides(g: &GuideSpec) -> apogee_aero::LaunchGuides {
+/// Launch guides for the drag build-up: a lug's frontal area by OpenRocket's eq. 3.96 with l/d its length over
+/// outer diameter (its drag by eq. 3.95); a rail button's frontal area width x height, the button standing in the
+/// body's boundary layer `buttons_x_m` from the nose tip (`apogee_aero::buildup::rail_button_cd`).
+fn launch_guides(g: &GuideSpec, buttons_x_m: f64) -> apogee_aero::LaunchGuides {
     match *g {
         GuideSpec::Lugs {
             count,
@@ -31,6 +31,7 @@ fn launch_guides(g: &GuideSpec) -> apogee_aero::LaunchGuides {
                 length_m,
             ),
             length_over_diameter: length_m / outer_diameter_m,
+            in_boundary_layer: None,
         },
         GuideSpec::Buttons {
             count,
@@ -40,6 +41,10 @@ fn launch_guides(g: &GuideSpec) -> apogee_aero::LaunchGuides {
             count,
             frontal_area_m2: diameter_m * height_m,
             length_over_diameter: 1.0,
+            in_boundary_layer: Some(apogee_aero::BoundaryLayerPlace {
+                height_m,
+                x_m: buttons_x_m,
+            }),
         },
     }
 }
@@ -189,14 +194,15 @@ pub(crate) fn aero_table(
 ) -> Result<Arc<AeroTable>, MissionError> {
     let aero_key = || {
         format!(
-            "{:?}|{:?}|{:?}|{:?}|{:?}|{:?}|{}",
+            "{:?}|{:?}|{:?}|{:?}|{:?}|{:?}|{}|{:?}",
             source.map(|s| (s.nose, s.reference_diameter_m, s.reynolds_length_m)),
             parts,
             drag_spec,
             rasaero_source,
             nozzle_exit_diameter_m,
             field,
-            spec.site.elevation_m
+            spec.site.elevation_m,
+            spec.rail.buttons_m
         )
     };
     cached(cache.map(|c| &c.aero), aero_key, || {
@@ -336,6 +342,12 @@ pub(crate) fn aero_table(
             }
             (None, Some(est)) => {
                 use apogee_aero::{BuildupOptions, DragBuildup};
+                // The rail buttons stand where `[rail] buttons` puts them on an airframe from the nose tip; on a
+                // body flying alone (a spent stage, a pod), at the middle of its length.
+                let buttons_x = match source.and_then(|s| s.nose) {
+                    Some(_) => 0.5 * (spec.rail.buttons_m[0] + spec.rail.buttons_m[1]),
+                    None => 0.5 * airframe.length(),
+                };
                 let options = BuildupOptions {
                     finish: finish(&est.finish),
                     fin_profile: fin_profile(&est.fin_profile),
@@ -343,7 +355,11 @@ pub(crate) fn aero_table(
                     finishes: finishes.clone(),
                     nozzle_exit_diameter_m: est.nozzle_exit_diameter_m.or(nozzle_exit_diameter_m),
                     altitude_m: spec.site.elevation_m,
-                    launch_guides: est.launch_guides.iter().map(launch_guides).collect(),
+                    launch_guides: est
+                        .launch_guides
+                        .iter()
+                        .map(|g| launch_guides(g, buttons_x))
+                        .collect(),
                     reynolds_length_m: source.and_then(|s| s.reynolds_length_m),
                     drag_overrides: overrides.clone(),
                     ..BuildupOptions::default()

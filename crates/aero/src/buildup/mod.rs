@@ -31,8 +31,10 @@ pub use friction::{
 };
 pub use local_friction::FrictionModel;
 pub use pressure::{
-    base_cd, boattail_cd, fin_pressure_cd, fin_thickness_wave_cd, launch_guide_cd, launch_lug_area,
-    rounded_le_cd, stagnation_cd, FinProfile, NosePressure, BICONVEX_WAVE_FACTOR,
+    base_cd, boattail_cd, cylinder_crossflow_cd, fin_pressure_cd, fin_thickness_wave_cd,
+    launch_guide_cd, launch_lug_area, rail_button_cd, rounded_le_cd, stagnation_cd,
+    submerged_dynamic_pressure_ratio, turbulent_boundary_layer_m, FinProfile, NosePressure,
+    BICONVEX_WAVE_FACTOR,
 };
 
 use crate::drag::DragTable;
@@ -53,6 +55,17 @@ pub struct LaunchGuides {
     /// Length over outer diameter of one guide; 1 for a rail button (a pin as long as it is
     /// wide, OpenRocket sec. 3.4.6), larger for a lug.
     pub length_over_diameter: f64,
+    /// For rail buttons, where they stand in the body's boundary layer: their drag is then
+    /// [`rail_button_cd`]'s; `None` for a lug (OpenRocket eq. 3.95, [`launch_guide_cd`]).
+    pub in_boundary_layer: Option<BoundaryLayerPlace>,
+}
+
+/// A protuberance's height above the body and its distance from the nose tip, where the body's turbulent
+/// boundary layer starts.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct BoundaryLayerPlace {
+    pub height_m: f64,
+    pub x_m: f64,
 }
 
 /// Options of the build-up.
@@ -164,8 +177,8 @@ pub struct DragBuildup {
     fin_sets: Vec<(f64, f64, FinProfile)>,
     /// Fin sets: (planform area N A_fin, thickness over MAC length t/c).
     fin_planforms: Vec<(f64, f64, FinProfile)>,
-    /// Launch guides: (total area, l/d).
-    guides: Vec<(f64, f64)>,
+    /// Launch guides: (total area, l/d, place in the boundary layer of rail buttons).
+    guides: Vec<(f64, f64, Option<BoundaryLayerPlace>)>,
     /// Tube fin sets (their pressure drag; their friction is in `friction_area`).
     tube_fins: Vec<crate::geometry::TubeFinSet>,
     /// Sum of the components' given drag coefficients.
@@ -371,7 +384,13 @@ impl DragBuildup {
             .launch_guides
             .iter()
             .filter(|g| g.frontal_area_m2.is_finite() && g.frontal_area_m2 > 0.0)
-            .map(|g| (g.count as f64 * g.frontal_area_m2, g.length_over_diameter))
+            .map(|g| {
+                (
+                    g.count as f64 * g.frontal_area_m2,
+                    g.length_over_diameter,
+                    g.in_boundary_layer,
+                )
+            })
             .collect();
         DragBuildup {
             reference_area,
@@ -457,7 +476,10 @@ impl DragBuildup {
         let protuberances: f64 = self
             .guides
             .iter()
-            .map(|&(a, ld)| launch_guide_cd(m, ld) * a)
+            .map(|&(a, ld, place)| match place {
+                Some(p) => rail_button_cd(m, p.height_m, p.x_m, &self.air) * a,
+                None => launch_guide_cd(m, ld) * a,
+            })
             .sum();
         DragBreakdown {
             friction,

@@ -175,6 +175,7 @@ fn fin_profile_order_and_launch_guides() {
         count: 2,
         frontal_area_m2: 1e-4,
         length_over_diameter: 1.0,
+        in_boundary_layer: None,
     };
     let with = DragBuildup::new(
         &a,
