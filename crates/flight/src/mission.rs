@@ -369,7 +369,8 @@ pub struct SimOptions {
     pub descent_solver: Solver,
     /// Rate of the resampled trajectory on the pad, the rail and the ascent.
     pub output_rate_hz: f64,
-    /// Rate of the resampled trajectory under parachutes (the descent changes slowly).
+    /// Rate of the resampled trajectory under parachutes (the descent changes slowly); 0 for no descent rows
+    /// but the body's first and last (a Monte Carlo flight keeps only its ascent's rows).
     pub descent_output_rate_hz: f64,
     /// The flight is abandoned (an error) if it has not landed by then.
     pub max_time_s: f64,

@@ -15,8 +15,15 @@ pub(crate) struct OutputGrid {
 }
 
 impl OutputGrid {
-    /// A grid of interval `dt` whose first time is the first multiple of `dt` after `t`.
+    /// A grid of interval `dt` whose first time is the first multiple of `dt` after `t`; no output time at all
+    /// for a `dt` that is not a positive finite number (a rate of 0: no rows).
     pub(crate) fn after(t: f64, dt: f64) -> Self {
+        if !(dt.is_finite() && dt > 0.0) {
+            return OutputGrid {
+                next: f64::INFINITY,
+                dt: f64::INFINITY,
+            };
+        }
         OutputGrid {
             next: (t / dt).floor() * dt + dt,
             dt,

@@ -394,6 +394,8 @@ impl Study {
                     Err(e) => return failed(e.to_string(), drawn),
                 }
             };
+        // The flight's record keeps the ascent's rows (for the grid and the maxima), none under parachutes.
+        mission.options.descent_output_rate_hz = 0.0;
         for spec in &self.set.noises {
             let s = noise::sample(spec, self.noise_t_end, &mut rng);
             let series =
