@@ -40,6 +40,16 @@ pub fn example_text() -> String {
 
 /// `apogee mc <mission> -n <n>` into a fresh temporary folder (named by `tag`): the folder and its flights.csv.
 pub fn run_mc(mission: &std::path::Path, n: u32, tag: &str) -> (PathBuf, String) {
+    run_mc_with(mission, n, tag, &[])
+}
+
+/// As [`run_mc`], with further options (`--seed`, `--threads`).
+pub fn run_mc_with(
+    mission: &std::path::Path,
+    n: u32,
+    tag: &str,
+    options: &[&str],
+) -> (PathBuf, String) {
     let dir = std::env::temp_dir().join(format!("apogee-{tag}-{}", std::process::id()));
     let _ = std::fs::remove_dir_all(&dir);
     let out = std::process::Command::new(env!("CARGO_BIN_EXE_apogee"))
@@ -52,6 +62,7 @@ pub fn run_mc(mission: &std::path::Path, n: u32, tag: &str) -> (PathBuf, String)
             dir.to_str().unwrap(),
             "-q",
         ])
+        .args(options)
         .output()
         .unwrap();
     assert!(

@@ -125,18 +125,7 @@ fn misfire_errors_name_the_field() {
 #[test]
 fn a_monte_carlo_draws_each_motors_misfire() {
     let path = cluster("misfire-mc", "misfire_probability = 0.25");
-    let dir = std::env::temp_dir().join(format!("apogee-misfire-mc-{}", std::process::id()));
-    let _ = std::fs::remove_dir_all(&dir);
-    let out = std::process::Command::new(env!("CARGO_BIN_EXE_apogee"))
-        .args(["mc", path.to_str().unwrap(), "-n", "400", "--seed", "3"])
-        .args(["--out", dir.to_str().unwrap()])
-        .output()
-        .unwrap();
-    assert!(
-        out.status.success(),
-        "{}",
-        String::from_utf8_lossy(&out.stderr)
-    );
+    let (dir, _) = common::run_mc_with(&path, 400, "misfire-mc", &["--seed", "3"]);
     let mut r = csv::Reader::from_path(dir.join("flights.csv")).unwrap();
     let header = r.headers().unwrap().clone();
     let col = |name: &str| header.iter().position(|h| h == name).unwrap();

@@ -213,28 +213,12 @@ fn a_hot_staged_monte_carlo_is_reproducible() {
         "ignition = { after = \"booster_burnout\", delay = \"0.1 s\" }",
     );
     let run = |tag: &str, threads: &str| {
-        let dir = std::env::temp_dir().join(format!("apogee-hot-mc-{tag}-{}", std::process::id()));
-        let _ = std::fs::remove_dir_all(&dir);
-        let out = std::process::Command::new(env!("CARGO_BIN_EXE_apogee"))
-            .args([
-                "mc",
-                path.to_str().unwrap(),
-                "-n",
-                "12",
-                "--seed",
-                "5",
-                "--threads",
-                threads,
-            ])
-            .args(["--out", dir.to_str().unwrap()])
-            .output()
-            .unwrap();
-        assert!(
-            out.status.success(),
-            "{}",
-            String::from_utf8_lossy(&out.stderr)
+        let (dir, flights) = common::run_mc_with(
+            &path,
+            12,
+            &format!("hot-mc-{tag}"),
+            &["--seed", "5", "--threads", threads],
         );
-        let flights = std::fs::read_to_string(dir.join("flights.csv")).unwrap();
         std::fs::remove_dir_all(&dir).unwrap();
         flights
     };
