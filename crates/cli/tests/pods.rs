@@ -42,7 +42,19 @@ fn the_example_flies_the_core_and_both_boosters_to_the_ground() {
         .iter()
         .find(|s| s.time_s > t("booster_separation") + 1e-9)
         .unwrap();
+    // The boosters' motors have their own events, on the core's record and each booster's (their history, once,
+    // at their times: lit on the pad, burnt out before the separation).
+    assert_eq!(t("booster_ignition"), 0.0);
+    assert!((t("booster_burnout") - t("burnout")).abs() < 1e-9);
     for b in &f.bodies {
+        let names: Vec<&str> = b.events.iter().map(|e| e.name.as_str()).collect();
+        assert_eq!(
+            names[..3],
+            ["booster_ignition", "booster_burnout", "separation"],
+            "{names:?}"
+        );
+        assert_eq!(b.events[0].time_s, 0.0);
+        assert!((b.events[1].time_s - t("booster_burnout")).abs() < 1e-12);
         let landing = b.events.iter().find(|e| e.name == "landing").unwrap();
         assert!(landing.altitude_agl_m.abs() < 1e-6);
         assert!(b.events.iter().any(|e| e.name == "streamer_open"));

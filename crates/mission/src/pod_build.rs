@@ -178,14 +178,17 @@ pub(crate) fn carrying(
     }];
     parts.extend(sets.iter().map(|s| s.structure));
     let dry = MassPart::combine(&parts);
-    // The pods' motors light with the airframe's main motor: at its time, or on its cue.
+    // The pods' motors light with the airframe's main motor (at its time, or on its cue); their events are the
+    // set's own (`<set>_ignition`, `<set>_burnout`), which a booster flying away keeps.
     let main = &base.mounts[0];
     let mut mounts = base.mounts.clone();
-    mounts.extend(sets.iter().filter_map(|s| s.mount.clone()).map(|mut m| {
-        m.ignition_s += main.ignition_s;
-        m.stage = main.stage.clone();
-        m.cue = main.cue.clone();
-        m
+    mounts.extend(sets.iter().filter_map(|s| {
+        s.mount.clone().map(|mut m| {
+            m.ignition_s += main.ignition_s;
+            m.stage = Some(s.spec.name.clone());
+            m.cue = main.cue.clone();
+            m
+        })
     }));
     let mut aero = Aerodynamics::from_shared(with_pods(spec, base.aero.table.clone(), sets)?);
     aero.drag_scale = base.aero.drag_scale;
