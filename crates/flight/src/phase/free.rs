@@ -1,7 +1,8 @@
 //! Free flight: the 6-DOF rigid body on the core ([`crate::rigid_body`]) under the rocket's loads
 //! ([`crate::dynamics::Ascent`]). Segments end at each motor's ignition and burnout, at the thrust curve's kinks,
-//! at scheduled parachute openings and separations, and at the heights that cue an ignition or a separation. The phase ends at apogee (located as the zero of the vertical speed), at the opening of a parachute
-//! triggered before apogee, or at the ground.
+//! at scheduled parachute openings and separations, and at the heights that cue an ignition or a separation. The
+//! phase ends at apogee (located as the zero of the vertical speed), at the opening of a parachute triggered
+//! before apogee, or at the ground.
 
 use super::{integration_error, position_velocity};
 use crate::body::{Body, FlightPhase};
