@@ -55,6 +55,20 @@ pub struct Ascent<'a> {
     diameter: f64,
     /// Earth's rotation vector in world axes (zero when rotation is off).
     omega_earth: Vector3<f64>,
+    /// What the last evaluation found that the running maxima need.
+    last: std::cell::Cell<Evaluated>,
+}
+
+/// The values of one evaluation of the ascent equations that the running maxima read: at the end of an
+/// accepted step they are the step's last evaluation's (FSAL), so the maxima need no evaluation of their own.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Evaluated {
+    pub t: f64,
+    /// The state's velocity (the evaluation is the step end's only if it is the same).
+    pub velocity: [f64; 3],
+    pub mach: f64,
+    pub dynamic_pressure_pa: f64,
+    pub accel_world: Vector3<f64>,
 }
 
 /// Earth's angular velocity in the world axes of the mission's Earth model, or zero when rotation is off.
@@ -118,7 +132,22 @@ impl<'a> Ascent<'a> {
             area: vehicle.aero.reference_area_m2,
             diameter: vehicle.aero.reference_diameter_m,
             omega_earth: earth_rotation_vector(m),
+            last: std::cell::Cell::new(Evaluated {
+                t: f64::NAN,
+                velocity: [f64::NAN; 3],
+                mach: f64::NAN,
+                dynamic_pressure_pa: f64::NAN,
+                accel_world: Vector3::zeros(),
+            }),
         }
+    }
+
+    /// The last evaluation's values, when it was at time `t` with the velocity `velocity` (an accepted step's
+    /// end: the FSAL stage is evaluated there, before the projection that only renormalises the attitude).
+    #[inline]
+    pub fn evaluated_at(&self, t: f64, velocity: [f64; 3]) -> Option<Evaluated> {
+        let e = self.last.get();
+        (e.t == t && e.velocity == velocity).then_some(e)
     }
 
     /// Wind (mean plus turbulence) in world axes at position r.
@@ -250,6 +279,13 @@ impl<'a> Ascent<'a> {
         };
         let dy = rigid_body::derivative(y, &rot, &mass, &loads, &frame);
         let acc = Vector3::new(dy[3], dy[4], dy[5]);
+        self.last.set(Evaluated {
+            t,
+            velocity: [y[3], y[4], y[5]],
+            mach,
+            dynamic_pressure_pa: qdyn,
+            accel_world: acc,
+        });
 
         if let Some(d) = diag {
             let cp = sample.x_cp0;

@@ -30,6 +30,27 @@ pub struct Maxima {
     pub dynamic_pressure_pa: f64,
 }
 
+impl Maxima {
+    /// Takes the values of one instant `t` into the maxima.
+    pub(crate) fn track(
+        &mut self,
+        t: f64,
+        v_world: &Vector3<f64>,
+        mach: f64,
+        accel_world: &Vector3<f64>,
+        dynamic_pressure_pa: f64,
+    ) {
+        let s = v_world.norm();
+        if s > self.speed_mps {
+            self.speed_mps = s;
+            self.speed_time_s = t;
+        }
+        self.mach = self.mach.max(mach);
+        self.acceleration_mps2 = self.acceleration_mps2.max(accel_world.norm());
+        self.dynamic_pressure_pa = self.dynamic_pressure_pa.max(dynamic_pressure_pa);
+    }
+}
+
 impl<'a> Recorder<'a> {
     pub(crate) fn new(m: &'a Mission) -> Self {
         let pad_rot_t = Matrix3::from_columns(&[
@@ -53,14 +74,8 @@ impl<'a> Recorder<'a> {
     }
 
     pub(crate) fn track_max(&mut self, t: f64, d: &Diagnostics, v_world: &Vector3<f64>) {
-        let s = v_world.norm();
-        if s > self.max.speed_mps {
-            self.max.speed_mps = s;
-            self.max.speed_time_s = t;
-        }
-        self.max.mach = self.max.mach.max(d.mach);
-        self.max.acceleration_mps2 = self.max.acceleration_mps2.max(d.accel_world.norm());
-        self.max.dynamic_pressure_pa = self.max.dynamic_pressure_pa.max(d.dynamic_pressure_pa);
+        self.max
+            .track(t, v_world, d.mach, &d.accel_world, d.dynamic_pressure_pa);
     }
 
     #[allow(clippy::too_many_arguments)]

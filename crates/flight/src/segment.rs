@@ -51,10 +51,15 @@ pub(crate) struct Equations<F, G, P> {
     pub project: P,
 }
 
+/// A phase's use of each accepted step's end (t, y), called right after the step (its right-hand side's last
+/// evaluation is then still the step's own, which the free flight's maxima read instead of evaluating again).
+pub(crate) fn no_step_tap<const N: usize>(_t: f64, _y: &[f64; N]) {}
+
 /// Integrates from (t, y) to `t_end` or the first event, continuing from the step size `h_prev`, and reads the
-/// states at the grid's times from the dense output (the grid advances past each).
+/// states at the grid's times from the dense output (the grid advances past each); `tap` sees each accepted
+/// step's end as it is made.
 #[allow(clippy::too_many_arguments)]
-pub(crate) fn advance<const N: usize, F, G, P>(
+pub(crate) fn advance<const N: usize, F, G, P, T>(
     solver: &Solver,
     h_prev: f64,
     eq: Equations<F, G, P>,
@@ -63,11 +68,13 @@ pub(crate) fn advance<const N: usize, F, G, P>(
     t_end: f64,
     directions: &[Direction],
     grid: &mut OutputGrid,
+    mut tap: T,
 ) -> Result<Stretch<N>, NumericsError>
 where
     F: FnMut(f64, &[f64; N]) -> [f64; N],
     G: FnMut(f64, &[f64; N], &mut [f64]),
     P: FnMut(&mut [f64; N]),
+    T: FnMut(f64, &[f64; N]),
 {
     let mut samples = Vec::new();
     let mut step_ends = Vec::new();
@@ -80,6 +87,7 @@ where
         eq.events,
         eq.project,
         |seg: &Segment<N>| {
+            tap(seg.t1(), seg.y1());
             step_ends.push((seg.t1(), *seg.y1()));
             sample_times(seg, grid, &mut samples);
         },

@@ -5,7 +5,7 @@ use super::units::FT;
 use super::vehicle::{derivative, euler_angles, inertial_rates, initial_state, kinematics};
 use super::CheckCaseError;
 use crate::rigid_body::normalise;
-use crate::segment::{advance, Equations, OutputGrid};
+use crate::segment::{advance, no_step_tap, Equations, OutputGrid};
 use apogee_numerics::Solver;
 
 /// Output interval \[s\] (the NASA check-case files are written at 10 Hz).
@@ -152,6 +152,7 @@ pub(crate) fn fly_on_grid(
                 tb,
                 &[],
                 &mut grid,
+                no_step_tap,
             )?;
             y = stretch.out.y;
             ta = tb;

@@ -8,7 +8,7 @@ use crate::body::{Body, FlightPhase};
 use crate::dynamics::{Descent, DESCENT_STATES};
 use crate::error::FlightError;
 use crate::mission::{Mission, Vehicle};
-use crate::segment::{advance, Equations, OutputGrid};
+use crate::segment::{advance, no_step_tap, Equations, OutputGrid};
 use crate::trajectory::Phase;
 use apogee_numerics::Direction;
 
@@ -94,6 +94,7 @@ pub(crate) fn run(
             t_end,
             &directions,
             &mut body.rec.grid,
+            no_step_tap,
         )
         .map_err(integration_error("descent", t))?;
         body.rec.add_stats(&stretch.out);

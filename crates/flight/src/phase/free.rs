@@ -81,6 +81,8 @@ pub(crate) fn run(
         let mut directions = vec![Direction::Falling, Direction::Falling];
         directions.extend(climbing.iter().map(|_| Direction::Rising));
         let elevation = m.site.elevation_m;
+        let mut max = body.rec.max;
+        let mut diag = body.diag;
         let stretch = advance(
             &m.options.solver,
             body.h_next,
@@ -107,14 +109,29 @@ pub(crate) fn run(
             t_end,
             &directions,
             &mut body.rec.grid,
+            // The maxima at each step's end, from the step's own last evaluation when it was there (else one
+            // evaluation more: a step cut at an event, or a method without FSAL).
+            |ts, ys: &[f64; ASCENT_STATES]| {
+                let (_, v) = position_velocity(ys);
+                match ascent.evaluated_at(ts, [ys[3], ys[4], ys[5]]) {
+                    Some(e) => max.track(ts, &v, e.mach, &e.accel_world, e.dynamic_pressure_pa),
+                    None => {
+                        ascent.derivative(ts, ys, Some(&mut diag));
+                        max.track(
+                            ts,
+                            &v,
+                            diag.mach,
+                            &diag.accel_world,
+                            diag.dynamic_pressure_pa,
+                        );
+                    }
+                }
+            },
         )
         .map_err(integration_error("ascent", t))?;
+        body.rec.max = max;
+        body.diag = diag;
         body.rec.add_stats(&stretch.out);
-        for (ts, ys) in stretch.step_ends {
-            ascent.derivative(ts, &ys, Some(&mut body.diag));
-            let (_, v) = position_velocity(&ys);
-            body.rec.track_max(ts, &body.diag, &v);
-        }
         for (ts, ys) in stretch.samples {
             record_row(body, &ascent, ts, &ys, true);
         }

@@ -10,7 +10,7 @@ use crate::body::{Body, FlightPhase};
 use crate::dynamics::{Ascent, Diagnostics, ASCENT_STATES};
 use crate::error::FlightError;
 use crate::mission::{Mission, Vehicle};
-use crate::segment::{advance, Equations};
+use crate::segment::{advance, no_step_tap, Equations};
 use crate::trajectory::{Phase, Sample};
 
 /// Event functions of the rail: the next button's exit, and the return to the foot of the rail.
@@ -175,6 +175,7 @@ pub(crate) fn run(body: &mut Body, t_liftoff: f64) -> Result<FlightPhase, Flight
             t_end,
             &[Direction::Rising, Direction::Falling],
             &mut body.rec.grid,
+            no_step_tap,
         )
         .map_err(integration_error("rail", t))?;
         body.rec.add_stats(&stretch.out);
