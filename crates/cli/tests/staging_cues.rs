@@ -231,3 +231,38 @@ fn a_hot_staged_monte_carlo_is_reproducible() {
         .contains("booster_landing_distance_m"));
     assert_eq!(a, run("b", "2"));
 }
+
+/// A separation altitude can be dispersed like any field: each flight separates where its draw says.
+#[test]
+fn a_dispersed_separation_altitude_flies_per_flight() {
+    let path = variant(
+        "altitude-mc",
+        "separation = { altitude = \"200 m\" }",
+        IGNITION,
+    );
+    let from = "path = \"stages.booster.separation.delay\"\nuniform = [\"0.3 s\", \"0.7 s\"]";
+    let text = std::fs::read_to_string(&path).unwrap();
+    assert!(text.contains(from));
+    let text = text.replace(
+        from,
+        "path = \"stages.booster.separation.altitude\"\nuniform = [\"150 m\", \"250 m\"]",
+    );
+    std::fs::write(&path, text).unwrap();
+    let (dir, flights) = common::run_mc_with(&path, 8, "altitude-mc", &["--seed", "2"]);
+    std::fs::remove_dir_all(&dir).unwrap();
+    let mut r = csv::Reader::from_reader(flights.as_bytes());
+    let header = r.headers().unwrap().clone();
+    let col = |name: &str| header.iter().position(|h| h == name).unwrap();
+    let (drawn, status) = (col("stages.booster.separation.altitude"), col("status"));
+    let heights: Vec<f64> = r
+        .records()
+        .map(|row| {
+            let row = row.unwrap();
+            assert_eq!(&row[status], "ok");
+            row[drawn].parse().unwrap()
+        })
+        .collect();
+    assert_eq!(heights.len(), 8);
+    assert!(heights.iter().all(|h| (150.0..=250.0).contains(h)));
+    assert!(heights.iter().any(|h| (h - heights[0]).abs() > 1.0));
+}
