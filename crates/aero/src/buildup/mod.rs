@@ -19,6 +19,7 @@
 
 mod axial;
 mod friction;
+mod guides;
 mod local_friction;
 mod pressure;
 
@@ -29,12 +30,14 @@ pub use friction::{
     compressibility_rough, compressibility_turbulent, reynolds_roughness_critical, AirState,
     Finish,
 };
+pub use guides::{
+    cylinder_crossflow_cd, launch_guide_cd, launch_lug_area, rail_button_cd,
+    submerged_dynamic_pressure_ratio, turbulent_boundary_layer_m,
+};
 pub use local_friction::FrictionModel;
 pub use pressure::{
-    base_cd, boattail_cd, cylinder_crossflow_cd, fin_pressure_cd, fin_thickness_wave_cd,
-    launch_guide_cd, launch_lug_area, rail_button_cd, rounded_le_cd, stagnation_cd,
-    submerged_dynamic_pressure_ratio, turbulent_boundary_layer_m, FinProfile, NosePressure,
-    BICONVEX_WAVE_FACTOR,
+    base_cd, boattail_cd, fin_pressure_cd, fin_thickness_wave_cd, rounded_le_cd, stagnation_cd,
+    FinProfile, NosePressure, BICONVEX_WAVE_FACTOR,
 };
 
 use crate::drag::DragTable;
