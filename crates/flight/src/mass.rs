@@ -325,17 +325,6 @@ impl Vehicle {
         }
     }
 
-    /// The whole vehicle, motors full and unlit, as a part (how an upper stage rides on the stage below it).
-    pub fn unlit_part(&self) -> MassPart {
-        let m = self.mass_state(self.ignition_s() - 1.0);
-        MassPart {
-            mass_kg: m.mass_kg,
-            cg_m: m.cg_m,
-            inertia_axial_kgm2: m.inertia_axial_kgm2,
-            inertia_transverse_kgm2: m.inertia_transverse_kgm2,
-        }
-    }
-
     /// Static margin in calibres at Mach `mach` and time `t`: (x_cp - x_cg) / d, with the small-angle centre
     /// of pressure of the aerodynamic table.
     pub fn static_margin(&self, t: f64, mach: f64) -> f64 {

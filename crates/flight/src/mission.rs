@@ -277,15 +277,6 @@ impl Vehicle {
         groups
     }
 
-    /// Flight time of the last burnout of the stage's motors \[s\] (`None`: the top stage's).
-    pub fn stage_burnout_s(&self, stage: Option<&str>) -> f64 {
-        self.mounts
-            .iter()
-            .filter(|m| m.stage.as_deref() == stage)
-            .map(Mount::burnout_s)
-            .fold(f64::NEG_INFINITY, f64::max)
-    }
-
     /// The vehicle with the mounts waiting for a cue lit at the times the flight gave them (`lit`: stage, cue,
     /// ignition time), its inertia history tabulated again; `None` when no mount of it was waiting for one of
     /// them.

@@ -2,8 +2,10 @@
 //!
 //! The stages are given top-down (`[rocket]`, then `[[stages]]` from the one just below it to the bottom one);
 //! each stage's positions start at its forward end, which sits at the aft end of the airframe above it. The
-//! configuration with k stages attached flies the bottom stage's motor; everything above rides on it as an
-//! unlit part (structure plus full motor), so the stack's mass is exactly the sum of what its separation leaves.
+//! configuration with k stages attached flies the bottom stage's motor; everything above rides on it (its
+//! structure, and its motors as mounts of their own, full until they light: a hot-staged motor burns on the
+//! stack), so the stack's mass is exactly the sum of what its separation leaves. Each motor's ignition and each
+//! separation are fixed here when known before the flight (`Timing`), or left as a cue the flight decides.
 //! Its aerodynamics are those of its whole geometry (the nose to the bottom stage's aft end), estimated when
 //! `[rocket.drag]` is estimated or from the stage's `stack_drag`.
 
@@ -100,7 +102,7 @@ pub(crate) fn build_stages(
             drag_key,
             cache,
         )?;
-        // The pods of the stages above ride on as part of them (their mass is in `unlit_part`), this stage's
+        // The pods of the stages above ride on as part of them (in `configs[i]`'s mass and mounts), this stage's
         // that stay on are added with it; its boosters are added to the stack on the pad (`boosters`).
         let stack_length = offsets[i] + aft_end(&own_parts(st, 0.0));
         let d_ref = table.reference_diameter_m();
